@@ -1,0 +1,379 @@
+//! Adaptive Dormand–Prince 5(4) integrator with dense output and event location.
+//!
+//! * Method: DOPRI5 (Dormand & Prince 1980), FSAL, embedded 4th-order error estimate,
+//!   4th-order continuous extension (Hairer, Nørsett & Wanner, *Solving ODEs I*, `contd5`).
+//! * Error control: `err = rms_i(e_i / (atol_i + rtol*max(|y_i|, |y_new_i|)))`, step accepted
+//!   for `err <= 1`, new step `h*min(5, max(0.2, 0.9*err^(-1/5)))`.
+//! * Events: the system holds a discrete *mode* fixed during a step and supplies indicator
+//!   functions; a sign change over an accepted step is located on the dense output by
+//!   Illinois regula falsi to a bracket of `1e-12*(|t| + h)`, the step is cut at the right
+//!   end of the bracket and the system picks the new mode there. No step integrates across a
+//!   kink.
+//! * Internal steps do not depend on where the caller asks for output: [`Integrator::advance`]
+//!   with `clip = false` runs past the requested time and answers from the dense output.
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+/// Most indicators a system may use in one mode.
+pub const MAX_INDICATORS: usize = 8;
+
+/// A system of ODEs `y' = f(mode, t, y)` with events.
+pub trait System<const N: usize> {
+    /// Discrete state, constant during a step.
+    type Mode: Copy + PartialEq;
+    /// The right-hand side.
+    fn rhs(&self, mode: &Self::Mode, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+    /// Writes the event indicators of `mode` into `out`; returns how many.
+    fn indicators(&self, mode: &Self::Mode, t: f64, y: &SVector<f64, N>, out: &mut [f64; MAX_INDICATORS]) -> usize;
+    /// Called where indicator `fired` changed sign (its value at `t` has the new sign).
+    /// Returns the mode that holds after the event; may change `y` (jumps).
+    fn on_event(&self, mode: &Self::Mode, fired: usize, t: f64, y: &mut SVector<f64, N>) -> Self::Mode;
+}
+
+/// Counters, for diagnostics and benchmarks.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Stats {
+    pub steps: u64,
+    pub rejected: u64,
+    pub rhs_evals: u64,
+    pub events: u64,
+}
+
+/// Why integration failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum IntegrationError {
+    StepSizeTooSmall { t: f64, h: f64 },
+    NonFinite { t: f64 },
+    TooManyEvents { t: f64 },
+}
+
+impl std::fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            IntegrationError::StepSizeTooSmall { t, h } => write!(f, "step size {h:e} s too small at t = {t} s"),
+            IntegrationError::NonFinite { t } => write!(f, "state became NaN or infinite at t = {t} s"),
+            IntegrationError::TooManyEvents { t } => {
+                write!(f, "more than 1000 events at one instant near t = {t} s (chattering)")
+            }
+        }
+    }
+}
+
+/// The last accepted step, for output between steps and for rollback.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Dense<const N: usize, M> {
+    t0: f64,
+    h: f64,
+    r: [SVector<f64, N>; 5],
+    mode: M,
+}
+
+impl<const N: usize, M> Dense<N, M> {
+    fn eval(&self, t: f64) -> SVector<f64, N> {
+        let th = (t - self.t0) / self.h;
+        let th1 = 1.0 - th;
+        let r = &self.r;
+        r[0] + (r[1] + (r[2] + (r[3] + r[4] * th1) * th) * th1) * th
+    }
+}
+
+/// Integrator state: everything needed to continue bit-identically.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Integrator<const N: usize, M> {
+    /// Time of `y` \[s\].
+    pub t: f64,
+    pub y: SVector<f64, N>,
+    /// Mode holding at `t` (after any event there).
+    pub mode: M,
+    /// `f(mode, t, y)` (first stage of the next step).
+    f: SVector<f64, N>,
+    /// Next trial step \[s\]; 0 until the first step chooses one.
+    h: f64,
+    pub rtol: f64,
+    pub atol: SVector<f64, N>,
+    pub max_step: f64,
+    dense: Option<Dense<N, M>>,
+    pub stats: Stats,
+    events_here: u32,
+}
+
+// Dormand–Prince 5(4) coefficients.
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// Relative width of the bracket an event is located to.
+pub const EVENT_TOL: f64 = 1e-12;
+
+impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
+    /// Starts at `(t, y)` in `mode`.
+    pub fn new<S: System<N, Mode = M>>(
+        sys: &S,
+        t: f64,
+        y: SVector<f64, N>,
+        mode: M,
+        rtol: f64,
+        atol: SVector<f64, N>,
+        max_step: f64,
+    ) -> Self {
+        let f = sys.rhs(&mode, t, &y);
+        let stats = Stats { rhs_evals: 1, ..Stats::default() };
+        Integrator { t, y, mode, f, h: 0.0, rtol, atol, max_step, dense: None, stats, events_here: 0 }
+    }
+
+    /// Re-evaluates `f` at the current point, after the system's inputs changed.
+    pub fn refresh<S: System<N, Mode = M>>(&mut self, sys: &S) {
+        self.f = sys.rhs(&self.mode, self.t, &self.y);
+        self.stats.rhs_evals += 1;
+        self.dense = None;
+    }
+
+    /// State and mode at `t`, for `t` in the last accepted step or at the current point.
+    pub fn state_at(&self, t: f64) -> (SVector<f64, N>, M) {
+        match &self.dense {
+            Some(d) if t < self.t && t >= d.t0 => (d.eval(t), d.mode),
+            _ => (self.y, self.mode),
+        }
+    }
+
+    /// Derivative `y'` at the current point.
+    pub fn derivative(&self) -> SVector<f64, N> {
+        self.f
+    }
+
+    /// Moves the current point back to `t` inside the last step (the inputs change at `t`).
+    pub fn rollback<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64) {
+        if t < self.t {
+            let (y, mode) = self.state_at(t);
+            self.t = t;
+            self.y = y;
+            self.mode = mode;
+        }
+        self.refresh(sys);
+    }
+
+    fn scale(&self, a: &SVector<f64, N>, b: &SVector<f64, N>) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| self.atol[i] + self.rtol * a[i].abs().max(b[i].abs()))
+    }
+
+    fn initial_step<S: System<N, Mode = M>>(&mut self, sys: &S, span: f64) -> f64 {
+        // Hairer's HINIT, order 5.
+        let sc = self.scale(&self.y, &self.y);
+        let d0 = (self.y.component_div(&sc)).norm() / (N as f64).sqrt();
+        let d1 = (self.f.component_div(&sc)).norm() / (N as f64).sqrt();
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        h0 = h0.min(self.max_step).min(span.abs().max(1e-12));
+        let y1 = self.y + self.f * h0;
+        let f1 = sys.rhs(&self.mode, self.t + h0, &y1);
+        self.stats.rhs_evals += 1;
+        let d2 = ((f1 - self.f).component_div(&sc)).norm() / (N as f64).sqrt() / h0;
+        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        (100.0 * h0).min(h1).min(self.max_step)
+    }
+
+    /// Integrates until the current point reaches `t_end`. With `clip` the last step ends
+    /// exactly at `t_end`; without it the last step may run past `t_end` (read the state
+    /// there with [`Integrator::state_at`]).
+    pub fn advance<S: System<N, Mode = M>>(&mut self, sys: &S, t_end: f64, clip: bool) -> Result<(), IntegrationError> {
+        if let Some(d) = &self.dense {
+            if !clip && t_end <= self.t && t_end >= d.t0 {
+                return Ok(());
+            }
+        }
+        let mut ind0 = [0.0; MAX_INDICATORS];
+        let mut ind1 = [0.0; MAX_INDICATORS];
+        let mut n_ind = sys.indicators(&self.mode, self.t, &self.y, &mut ind0);
+        let tiny = |t: f64| 4.0 * f64::EPSILON * t.abs().max(1e-300);
+        while t_end - self.t > tiny(t_end) {
+            if self.h <= 0.0 {
+                self.h = self.initial_step(sys, t_end - self.t);
+            }
+            let mut h = self.h.min(self.max_step);
+            let mut clipped = false;
+            if clip && self.t + h >= t_end - tiny(t_end) {
+                h = t_end - self.t;
+                clipped = true;
+            }
+            let (t, y, f1) = (self.t, self.y, self.f);
+            let mode = self.mode;
+            let k2 = sys.rhs(&mode, t + C2 * h, &(y + f1 * (A21 * h)));
+            let k3 = sys.rhs(&mode, t + C3 * h, &(y + (f1 * A31 + k2 * A32) * h));
+            let k4 = sys.rhs(&mode, t + C4 * h, &(y + (f1 * A41 + k2 * A42 + k3 * A43) * h));
+            let k5 = sys.rhs(&mode, t + C5 * h, &(y + (f1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h));
+            let k6 = sys.rhs(&mode, t + h, &(y + (f1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h));
+            let t_new = if clipped { t_end } else { t + h };
+            let y_new = y + (f1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+            let k7 = sys.rhs(&mode, t_new, &y_new);
+            self.stats.rhs_evals += 6;
+            let err_v = (f1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+            let sc = self.scale(&y, &y_new);
+            let err = (err_v.component_div(&sc)).norm() / (N as f64).sqrt();
+            if !err.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
+                if h < 1e-14 * t.abs().max(1.0) {
+                    return Err(IntegrationError::NonFinite { t });
+                }
+                self.h = 0.25 * h;
+                self.stats.rejected += 1;
+                continue;
+            }
+            if err > 1.0 {
+                self.stats.rejected += 1;
+                let fac = (0.9 * err.powf(-0.2)).max(0.2);
+                self.h = h * fac;
+                if self.h < 1e-14 * t.abs().max(1e-3) {
+                    return Err(IntegrationError::StepSizeTooSmall { t, h: self.h });
+                }
+                continue;
+            }
+            // Accepted: build the dense output.
+            let ydiff = y_new - y;
+            let bspl = f1 * h - ydiff;
+            let dense = Dense {
+                t0: t,
+                h,
+                r: [
+                    y,
+                    ydiff,
+                    bspl,
+                    ydiff - k7 * h - bspl,
+                    (f1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
+                ],
+                mode,
+            };
+            let fac = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) } else { 5.0 };
+            let h_next = h * fac;
+            self.h = if clipped { h_next.max(self.h) } else { h_next };
+            self.stats.steps += 1;
+
+            n_ind = n_ind.min(sys.indicators(&mode, t_new, &y_new, &mut ind1));
+            // Earliest sign change.
+            let mut first: Option<(usize, f64, f64)> = None;
+            for i in 0..n_ind {
+                let (a, b) = (ind0[i], ind1[i]);
+                if (a > 0.0 && b <= 0.0) || (a < 0.0 && b >= 0.0) {
+                    let (lo, hi) = self.locate(sys, &dense, i, t, a, t_new, b);
+                    if first.is_none_or(|f| hi < f.2) {
+                        first = Some((i, lo, hi));
+                    }
+                }
+            }
+            match first {
+                None => {
+                    self.t = t_new;
+                    self.y = y_new;
+                    self.f = k7;
+                    self.dense = Some(dense);
+                    ind0 = ind1;
+                    self.events_here = 0;
+                }
+                Some((i, _lo, hi)) => {
+                    let mut y_hi = if hi >= t_new { y_new } else { dense.eval(hi) };
+                    let new_mode = sys.on_event(&mode, i, hi, &mut y_hi);
+                    self.stats.events += 1;
+                    self.events_here += 1;
+                    if self.events_here > 1000 {
+                        return Err(IntegrationError::TooManyEvents { t: hi });
+                    }
+                    // The dense output stays valid on [t, hi], in the old mode.
+                    self.t = hi;
+                    self.y = y_hi;
+                    self.mode = new_mode;
+                    self.f = sys.rhs(&new_mode, hi, &y_hi);
+                    self.stats.rhs_evals += 1;
+                    self.dense = Some(dense);
+                    n_ind = sys.indicators(&new_mode, hi, &y_hi, &mut ind0);
+                }
+            }
+        }
+        if clip || self.t < t_end {
+            // Snap tiny remainders so the point sits exactly at the target.
+            if (self.t - t_end).abs() <= tiny(t_end) && self.t != t_end {
+                self.t = t_end;
+            }
+        }
+        Ok(())
+    }
+
+    /// Illinois regula falsi on indicator `i` along the dense output.
+    #[allow(clippy::too_many_arguments)]
+    fn locate<S: System<N, Mode = M>>(
+        &mut self,
+        sys: &S,
+        d: &Dense<N, M>,
+        i: usize,
+        mut ta: f64,
+        mut fa: f64,
+        mut tb: f64,
+        mut fb: f64,
+    ) -> (f64, f64) {
+        let tol = EVENT_TOL * (tb.abs() + d.h);
+        let mut buf = [0.0; MAX_INDICATORS];
+        let mut side = 0i8;
+        for _ in 0..200 {
+            if tb - ta <= tol {
+                break;
+            }
+            let mut tm = (ta * fb - tb * fa) / (fb - fa);
+            if !(tm > ta && tm < tb) {
+                tm = 0.5 * (ta + tb);
+            }
+            // Keep the bracket shrinking from both sides.
+            let w = tb - ta;
+            tm = tm.clamp(ta + 0.01 * tol.min(w), tb - 0.01 * tol.min(w));
+            sys.indicators(&d.mode, tm, &d.eval(tm), &mut buf);
+            let fm = buf[i];
+            if (fm > 0.0) == (fa > 0.0) && fm != 0.0 {
+                ta = tm;
+                fa = fm;
+                if side == -1 {
+                    fb *= 0.5;
+                }
+                side = -1;
+            } else {
+                tb = tm;
+                fb = fm;
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        (ta, tb)
+    }
+}
+
+#[cfg(test)]
+mod tests;
