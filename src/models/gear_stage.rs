@@ -1,0 +1,741 @@
+//! `GearStage`: one spur-gear stage with backlash, time-varying mesh stiffness, static
+//! transmission error and mesh damping (seeds 001–004).
+//!
+//! Bodies: pinion `a` (`J_a`, base radius `rb_a`, `z_a` teeth) and wheel `b` (`J_b`, `rb_b`,
+//! `z_b`), coupled along the line of action:
+//! * `delta = rb_a*phi_a - rb_b*phi_b` \[m\], `x = delta - e`;
+//! * `F = k(phase)*g(x) + damping` ([`crate::physics::mesh_force`]);
+//! * `J_a*phi_a'' = tau_a - rb_a*F`, `J_b*phi_b'' = tau_b + rb_b*F` (seed 003, eq. 1).
+//!
+//! States: `[phi_a, w_a, delta, delta', E_in, E_diss, E_exc]`. The relative coordinates are
+//! integrated directly so `mesh.delta` stays accurate when the angles grow; `phi_b` and `w_b`
+//! follow from `phi_b = (rb_a*phi_a - delta)/rb_b`, `w_b = (rb_a*w_a - delta')/rb_b`.
+//!
+//! Energy bookkeeping \[J\] (exact, so `input + excitation - dissipated - stored = 0`):
+//! * `stored = J_a w_a^2/2 + J_b w_b^2/2 + k g^2/2`;
+//! * `input' = tau_a w_a + tau_b w_b` (work of the flange torques);
+//! * `dissipated' = (F - k g) x'` (damping and `noPulling` clamping, always >= 0);
+//! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
+//!   work the transmission error and the stiffness variation do on the mesh (0 for constant
+//!   stiffness and no transmission error).
+use super::{Enumeration, InputSignal, Kind, Model, ModelError, TableBuilder, Variable};
+use crate::integrator::{Integrator, System, MAX_INDICATORS};
+use crate::physics::backlash::{dead_zone, Contact};
+use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
+use crate::physics::stiffness::{Stiffness, N_HARMONICS};
+use crate::physics::transmission_error::{TransmissionError, N_TE};
+use crate::physics::{reduced_mass, static_mesh_force};
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// Value references. Row `vr` of [`GearStage::variables`].
+pub mod vr {
+    pub const TAU_A: u32 = 0;
+    pub const TAU_B: u32 = 1;
+    pub const PHI_A: u32 = 2;
+    pub const PHI_B: u32 = 3;
+    pub const W_A: u32 = 4;
+    pub const W_B: u32 = 5;
+    pub const A_A: u32 = 6;
+    pub const A_B: u32 = 7;
+    pub const DELTA: u32 = 8;
+    pub const TE: u32 = 9;
+    pub const FORCE: u32 = 10;
+    pub const K: u32 = 11;
+    pub const E_STORED: u32 = 12;
+    pub const E_DISSIPATED: u32 = 13;
+    pub const E_INPUT: u32 = 14;
+    pub const E_EXCITATION: u32 = 15;
+    pub const CONTACT: u32 = 16;
+    pub const IMPACTS: u32 = 17;
+    pub const STEPS: u32 = 18;
+    pub const RHS_EVALS: u32 = 19;
+    pub const J_A: u32 = 20;
+    pub const J_B: u32 = 21;
+    pub const RB_A: u32 = 22;
+    pub const RB_B: u32 = 23;
+    pub const Z_A: u32 = 24;
+    pub const Z_B: u32 = 25;
+    pub const BACKLASH: u32 = 26;
+    pub const D: u32 = 27;
+    pub const D_GAP: u32 = 28;
+    pub const NO_PULLING: u32 = 29;
+    pub const EXCITATION: u32 = 30;
+    pub const W_REF: u32 = 31;
+    pub const PHASE0: u32 = 32;
+    pub const STIFFNESS_MODEL: u32 = 33;
+    pub const K_MEAN: u32 = 34;
+    pub const CONTACT_RATIO: u32 = 35;
+    pub const K_MIN: u32 = 36;
+    pub const K_MAX: u32 = 37;
+    pub const RAMP: u32 = 38;
+    pub const PHI_A_START: u32 = 39;
+    pub const W_A_START: u32 = 40;
+    pub const DELTA_START: u32 = 41;
+    pub const START_EQ: u32 = 42;
+    pub const RTOL: u32 = 43;
+    pub const MAX_STEP: u32 = 44;
+    pub const K_COS: u32 = 45;
+    pub const K_SIN: u32 = 53;
+    pub const TE_AMPLITUDE: u32 = 61;
+    pub const TE_ORDER: u32 = 69;
+    pub const TE_PHASE: u32 = 77;
+    pub const COUNT: u32 = 85;
+}
+
+const N: usize = 7;
+type State = SVector<f64, N>;
+const PHI: usize = 0;
+const W: usize = 1;
+const DELTA: usize = 2;
+const DDELTA: usize = 3;
+const E_IN: usize = 4;
+const E_DISS: usize = 5;
+const E_EXC: usize = 6;
+
+/// Seed 003 gear: module 5 mm, z 14/85, 20 deg pressure angle, base radii `m z cos(20)/2`.
+mod defaults {
+    pub const J_A: f64 = 0.0011;
+    pub const J_B: f64 = 1.12;
+    pub const RB_A: f64 = 0.032_889_241_727_506_8;
+    pub const RB_B: f64 = 0.199_684_681_917_005_5;
+    pub const K_MEAN: f64 = 5.03e8;
+    pub const K_COS1: f64 = 3.27e7;
+    /// Seed 003: `f_e = e1/L_Z = 0.1` with `e1 = 0.01 mm` gives `L_Z = 0.1 mm`, backlash `2 L_Z`.
+    pub const BACKLASH: f64 = 2e-4;
+    /// Seed 003: `h = d/(2 sqrt(m_red c0)) = 0.06`.
+    pub const D: f64 = 2666.153_134_378_27;
+    /// 1450 rpm.
+    pub const W_REF: f64 = 151.843_644_923_506_67;
+    /// Seed 004: contact ratio 1.569, `k_min/k_max = 0.5879`, scaled to the seed 003 mean.
+    pub const EPS: f64 = 1.569;
+    pub const K_MAX: f64 = 6.116_357_437_983_116e8;
+    pub const K_MIN: f64 = 3.595_806_537_790_273_4e8;
+}
+
+static ENUMS: [Enumeration; 2] = [
+    Enumeration {
+        name: "GearFMU.StiffnessModel",
+        items: &[
+            ("constant", 1, "constant mesh.k_mean"),
+            ("fourier", 2, "Fourier series in the mesh phase"),
+            ("rectangular", 3, "single/double tooth contact from mesh.contactRatio"),
+            ("trapezoidal", 4, "rectangular with linear ramps of mesh.rampFraction"),
+        ],
+    },
+    Enumeration {
+        name: "GearFMU.Excitation",
+        items: &[
+            ("angle", 1, "phase follows the pinion angle phi_a"),
+            ("time", 2, "phi_a replaced by w_ref*t in every excitation"),
+        ],
+    },
+];
+
+fn build_table() -> Vec<Variable> {
+    use Kind::*;
+    let mut t = TableBuilder::default();
+    let u = [
+        t.input("flange_a.tau", "N.m", "torque the outside applies to the pinion"),
+        t.input("flange_b.tau", "N.m", "torque the outside applies to the wheel"),
+    ];
+    t.output("flange_a.phi", Real, "rad", "pinion angle", &[]);
+    t.output("flange_b.phi", Real, "rad", "wheel angle", &[]);
+    t.output("flange_a.w", Real, "rad/s", "pinion speed", &[]);
+    t.output("flange_b.w", Real, "rad/s", "wheel speed", &[]);
+    t.output("flange_a.a", Real, "rad/s2", "pinion acceleration", &u);
+    t.output("flange_b.a", Real, "rad/s2", "wheel acceleration", &u);
+    t.output("mesh.delta", Real, "m", "mesh deflection rb_a*phi_a - rb_b*phi_b", &[]);
+    t.output("mesh.te", Real, "m", "static transmission error e", &[]);
+    t.output("mesh.force", Real, "N", "mesh force on the line of action", &[]);
+    t.output("mesh.k", Real, "N/m", "current mesh stiffness", &[]);
+    t.output("energy.stored", Real, "J", "kinetic + mesh spring energy", &[]);
+    t.output("energy.dissipated", Real, "J", "energy dissipated by mesh damping", &[]);
+    t.output("energy.input", Real, "J", "work of the flange torques", &[]);
+    t.output("energy.excitation", Real, "J", "work of transmission error and stiffness variation", &[]);
+    t.output("mesh.contact", Integer, "", "1 drive flank, 0 gap, -1 back flank", &[]);
+    t.output("mesh.impacts", Integer, "", "count of contact onsets", &[]);
+    t.output("solver.steps", Integer, "", "accepted internal solver steps", &[]);
+    t.output("solver.rhsEvaluations", Integer, "", "right-hand-side evaluations", &[]);
+    t.parameter("J_a", Real, defaults::J_A, "kg.m2", "pinion inertia");
+    t.parameter("J_b", Real, defaults::J_B, "kg.m2", "wheel inertia");
+    t.parameter("rb_a", Real, defaults::RB_A, "m", "pinion base radius");
+    t.parameter("rb_b", Real, defaults::RB_B, "m", "wheel base radius");
+    t.parameter("z_a", Integer, 14.0, "", "pinion teeth");
+    t.parameter("z_b", Integer, 85.0, "", "wheel teeth");
+    t.parameter("backlash", Real, defaults::BACKLASH, "m", "total backlash on the line of action (half gap b = backlash/2)");
+    t.parameter("mesh.d", Real, defaults::D, "N.s/m", "mesh damping in contact");
+    t.parameter("mesh.d_gap", Real, 0.0, "N.s/m", "damping in the backlash gap (oil film)");
+    t.parameter("mesh.noPulling", Boolean, 1.0, "", "contact force never pulls the teeth together (Modelica ElastoBacklash)");
+    t.parameter("excitation", Enumeration("GearFMU.Excitation"), 1.0, "", "1 angle-driven, 2 time-driven (phi_a -> w_ref*t)");
+    t.parameter("w_ref", Real, defaults::W_REF, "rad/s", "reference pinion speed of the time-driven excitation");
+    t.parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0");
+    t.parameter("mesh.stiffnessModel", Enumeration("GearFMU.StiffnessModel"), 2.0, "", "1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal");
+    t.parameter("mesh.k_mean", Real, defaults::K_MEAN, "N/m", "mean mesh stiffness (models 1, 2)");
+    t.parameter("mesh.contactRatio", Real, defaults::EPS, "1", "contact ratio, 1 <= eps < 2 (models 3, 4)");
+    t.parameter("mesh.k_min", Real, defaults::K_MIN, "N/m", "single-pair stiffness (models 3, 4)");
+    t.parameter("mesh.k_max", Real, defaults::K_MAX, "N/m", "two-pair stiffness (models 3, 4)");
+    t.parameter("mesh.rampFraction", Real, 0.1, "1", "ramp width as a fraction of a mesh cycle (model 4)");
+    t.parameter("phi_a_start", Real, 0.0, "rad", "initial pinion angle");
+    t.parameter("w_a_start", Real, 0.0, "rad/s", "initial pinion speed");
+    t.parameter("delta_start", Real, 0.0, "m", "initial mesh deflection");
+    t.parameter("startInEquilibrium", Boolean, 0.0, "", "start at the static equilibrium deflection under the start torques");
+    t.parameter("rtol", Real, 1e-8, "1", "solver relative tolerance");
+    t.parameter("maxStep", Real, 1e-4, "s", "largest internal solver step");
+    for j in 1..=N_HARMONICS {
+        let k = if j == 1 { defaults::K_COS1 } else { 0.0 };
+        t.parameter(&format!("mesh.k_cos[{j}]"), Real, k, "N/m", &format!("cosine coefficient of harmonic {j}"));
+    }
+    for j in 1..=N_HARMONICS {
+        t.parameter(&format!("mesh.k_sin[{j}]"), Real, 0.0, "N/m", &format!("sine coefficient of harmonic {j}"));
+    }
+    for j in 1..=N_TE {
+        let a = if j == 1 { 1e-5 } else { 0.0 };
+        t.parameter(&format!("te.amplitude[{j}]"), Real, a, "m", &format!("transmission error amplitude {j}"));
+    }
+    for j in 1..=N_TE {
+        t.parameter(&format!("te.order[{j}]"), Real, 14.0 * j as f64, "1", &format!("order {j} per pinion revolution"));
+    }
+    for j in 1..=N_TE {
+        t.parameter(&format!("te.phase[{j}]"), Real, 0.0, "rad", &format!("phase of transmission error {j}"));
+    }
+    debug_assert_eq!(t.rows.len() as u32, vr::COUNT);
+    t.rows
+}
+
+/// Discrete state held fixed during an integration step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Mode {
+    pub contact: Contact,
+    pub regime: Regime,
+    /// Stiffness segment (piecewise models).
+    pub seg: i64,
+    pub impacts: u64,
+}
+
+/// Indicator layout of a mode.
+#[derive(Clone, Copy, PartialEq)]
+enum Ind {
+    /// `x - b` (gap / drive flank).
+    DriveEdge,
+    /// `x + b` (gap / back flank).
+    BackEdge,
+    /// `noPulling` switching function 0 or 1.
+    Regime(usize),
+    SegLower,
+    SegUpper,
+}
+
+/// Parameters and current inputs: the ODE system.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Mesh {
+    j_a: f64,
+    j_b: f64,
+    rb_a: f64,
+    rb_b: f64,
+    z_a: f64,
+    /// Half gap `b` \[m\].
+    b: f64,
+    damping: MeshDamping,
+    time_driven: bool,
+    w_ref: f64,
+    phase0: f64,
+    stiffness: Stiffness,
+    te: TransmissionError,
+    /// `rb_a^2/J_a + rb_b^2/J_b` = 1/m_red \[1/kg\].
+    inv_m: f64,
+    inputs: [InputSignal; 2],
+}
+
+/// Everything derived from `(mode, t, y)`.
+#[derive(Clone, Copy, Debug, Default)]
+struct Eval {
+    e: f64,
+    e_dot: f64,
+    x: f64,
+    x_dot: f64,
+    phase_dot: f64,
+    k: f64,
+    dk: f64,
+    g: f64,
+    f: f64,
+    tau_a: f64,
+    tau_b: f64,
+    w_b: f64,
+    a_a: f64,
+    a_b: f64,
+    dd_delta: f64,
+}
+
+impl Mesh {
+    /// Excitation angle `theta` and its rate: `phi_a` or `w_ref*t`.
+    #[inline]
+    fn theta(&self, t: f64, y: &State) -> (f64, f64) {
+        if self.time_driven {
+            (self.w_ref * t, self.w_ref)
+        } else {
+            (y[PHI], y[W])
+        }
+    }
+
+    #[inline]
+    fn phase(&self, t: f64, y: &State) -> f64 {
+        self.z_a * self.theta(t, y).0 + self.phase0
+    }
+
+    #[inline]
+    fn x(&self, t: f64, y: &State) -> (f64, f64, f64, f64) {
+        let (th, th_dot) = self.theta(t, y);
+        let (e, de) = self.te.eval(th);
+        let e_dot = de * th_dot;
+        (y[DELTA] - e, y[DDELTA] - e_dot, e, e_dot)
+    }
+
+    #[inline]
+    fn eval(&self, mode: &Mode, t: f64, y: &State) -> Eval {
+        let (th, th_dot) = self.theta(t, y);
+        let (x, x_dot, e, e_dot) = self.x(t, y);
+        let phase = self.z_a * th + self.phase0;
+        let (k, dk) = self.stiffness.eval(mode.seg, phase);
+        let g = dead_zone(mode.contact, x, self.b);
+        let f = self.damping.force(mode.contact, mode.regime, k * g, x_dot);
+        let tau_a = self.inputs[0].at(t);
+        let tau_b = self.inputs[1].at(t);
+        let a_a = (tau_a - self.rb_a * f) / self.j_a;
+        let a_b = (tau_b + self.rb_b * f) / self.j_b;
+        let dd_delta = self.rb_a * tau_a / self.j_a - self.rb_b * tau_b / self.j_b - f * self.inv_m;
+        let w_b = (self.rb_a * y[W] - y[DDELTA]) / self.rb_b;
+        Eval { e, e_dot, x, x_dot, phase_dot: self.z_a * th_dot, k, dk, g, f, tau_a, tau_b, w_b, a_a, a_b, dd_delta }
+    }
+
+    fn derivatives(&self, y: &State, v: &Eval) -> State {
+        let p_in = v.tau_a * y[W] + v.tau_b * v.w_b;
+        let p_diss = (v.f - v.k * v.g) * v.x_dot;
+        let p_exc = -v.f * v.e_dot + 0.5 * v.dk * v.phase_dot * v.g * v.g;
+        State::from([y[W], v.a_a, y[DDELTA], v.dd_delta, p_in, p_diss, p_exc])
+    }
+
+    fn layout(&self, mode: &Mode) -> ([Option<Ind>; 6], usize) {
+        let mut l = [None; 6];
+        let mut n = 0;
+        let mut push = |i: Ind| {
+            l[n] = Some(i);
+            n += 1;
+        };
+        match mode.contact {
+            Contact::Gap => {
+                push(Ind::DriveEdge);
+                push(Ind::BackEdge);
+            }
+            Contact::Drive => push(Ind::DriveEdge),
+            Contact::Back => push(Ind::BackEdge),
+            Contact::TwoFlank => {}
+        }
+        if self.damping.has_regimes(mode.contact) {
+            push(Ind::Regime(0));
+            push(Ind::Regime(1));
+        }
+        if self.stiffness.is_piecewise() {
+            push(Ind::SegLower);
+            push(Ind::SegUpper);
+        }
+        (l, n)
+    }
+
+    fn regime_ind(&self, mode: &Mode, contact: Contact, t: f64, y: &State) -> [f64; 2] {
+        let (x, x_dot, _, _) = self.x(t, y);
+        let (k, _) = self.stiffness.eval(mode.seg, self.phase(t, y));
+        regime_indicators(contact, k * dead_zone(contact, x, self.b), self.damping.d * x_dot)
+    }
+
+    /// Mode consistent with the state (used at start).
+    fn classify(&self, t: f64, y: &State, impacts: u64) -> Mode {
+        let (x, _, _, _) = self.x(t, y);
+        let contact = Contact::classify(x, self.b);
+        let seg = self.stiffness.segment_of(self.phase(t, y));
+        let mut m = Mode { contact, regime: Regime::Full, seg, impacts };
+        if self.damping.has_regimes(contact) {
+            m.regime = classify_regime(self.regime_ind(&m, contact, t, y));
+        }
+        m
+    }
+
+    /// Largest stiffness of the model \[N/m\].
+    fn k_ref(&self) -> f64 {
+        self.stiffness.max()
+    }
+}
+
+impl System<N> for Mesh {
+    type Mode = Mode;
+
+    #[inline]
+    fn rhs(&self, mode: &Mode, t: f64, y: &State) -> State {
+        let v = self.eval(mode, t, y);
+        self.derivatives(y, &v)
+    }
+
+    fn indicators(&self, mode: &Mode, t: f64, y: &State, out: &mut [f64; MAX_INDICATORS]) -> usize {
+        let (layout, n) = self.layout(mode);
+        let (x, _, _, _) = self.x(t, y);
+        let mut reg: Option<[f64; 2]> = None;
+        let (lo, hi) = self.stiffness.segment_bounds(mode.seg);
+        for (i, ind) in layout.iter().take(n).enumerate() {
+            out[i] = match ind.unwrap() {
+                Ind::DriveEdge => x - self.b,
+                Ind::BackEdge => x + self.b,
+                Ind::Regime(j) => reg.get_or_insert_with(|| self.regime_ind(mode, mode.contact, t, y))[j],
+                Ind::SegLower => self.phase(t, y) - lo,
+                Ind::SegUpper => self.phase(t, y) - hi,
+            };
+        }
+        n
+    }
+
+    fn on_event(&self, mode: &Mode, fired: usize, t: f64, y: &mut State) -> Mode {
+        let (layout, _) = self.layout(mode);
+        let fired = layout[fired].expect("fired indicator exists");
+        let mut m = *mode;
+        let (x, _, _, _) = self.x(t, y);
+        // Stiffness segment: step across the fired bound, then across any bound also passed.
+        let phase = self.phase(t, y);
+        let g_old = dead_zone(mode.contact, x, self.b);
+        let k_old = self.stiffness.eval(mode.seg, phase).0;
+        match fired {
+            Ind::SegUpper => m.seg += 1,
+            Ind::SegLower => m.seg -= 1,
+            _ => {}
+        }
+        if self.stiffness.is_piecewise() {
+            for _ in 0..4 {
+                let (lo, hi) = self.stiffness.segment_bounds(m.seg);
+                if phase >= hi {
+                    m.seg += 1;
+                } else if phase < lo {
+                    m.seg -= 1;
+                }
+            }
+        }
+        // Contact: the fired edge decides; otherwise only a clear change of side does.
+        m.contact = match (fired, mode.contact) {
+            (Ind::DriveEdge, Contact::Gap) => Contact::Drive,
+            (Ind::BackEdge, Contact::Gap) => Contact::Back,
+            (Ind::DriveEdge, Contact::Drive) | (Ind::BackEdge, Contact::Back) => Contact::Gap,
+            (_, c) => match (c, Contact::classify(x, self.b)) {
+                (Contact::Gap, n @ (Contact::Drive | Contact::Back)) => n,
+                (Contact::Drive, Contact::Gap | Contact::Back) if x < self.b => Contact::classify(x, self.b),
+                (Contact::Back, Contact::Gap | Contact::Drive) if x > -self.b => Contact::classify(x, self.b),
+                (c, _) => c,
+            },
+        };
+        if mode.contact == Contact::Gap && m.contact.touching() {
+            m.impacts += 1;
+        }
+        // Regime of the noPulling law.
+        m.regime = Regime::Full;
+        if self.damping.has_regimes(m.contact) {
+            let mut ind = self.regime_ind(&m, m.contact, t, y);
+            if let (Ind::Regime(j), true) = (fired, m.contact == mode.contact) {
+                let was_negative = match j {
+                    0 => mode.regime == Regime::Limited,
+                    _ => mode.regime == Regime::Clamped,
+                };
+                ind[j] = if was_negative { ind[j].abs().max(f64::MIN_POSITIVE) } else { -ind[j].abs().max(f64::MIN_POSITIVE) };
+            }
+            m.regime = classify_regime(ind);
+        }
+        // Spring energy jump at a stiffness discontinuity is work of the excitation.
+        if m.seg != mode.seg {
+            let k_new = self.stiffness.eval(m.seg, phase).0;
+            let g_new = dead_zone(m.contact, x, self.b);
+            y[E_EXC] += 0.5 * (k_new * g_new * g_new - k_old * g_old * g_old);
+        }
+        m
+    }
+}
+
+/// The GearStage FMU model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GearStage {
+    sys: Mesh,
+    integ: Integrator<N, Mode>,
+    /// Current communication time \[s\].
+    t: f64,
+    /// Outputs at `t` for the inputs in `sys` (vr 2..=19).
+    out: Vec<f64>,
+}
+
+fn param(values: &[f64], v: u32) -> f64 {
+    values[v as usize]
+}
+
+fn name(v: u32) -> &'static str {
+    &GearStage::variables()[v as usize].name
+}
+
+fn positive(values: &[f64], v: u32) -> Result<f64, ModelError> {
+    let x = param(values, v);
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(ModelError::var(name(v), format!("must be finite and > 0, got {x}")))
+    }
+}
+
+fn non_negative(values: &[f64], v: u32) -> Result<f64, ModelError> {
+    let x = param(values, v);
+    if x.is_finite() && x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(ModelError::var(name(v), format!("must be finite and >= 0, got {x}")))
+    }
+}
+
+fn finite(values: &[f64], v: u32) -> Result<f64, ModelError> {
+    let x = param(values, v);
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(ModelError::var(name(v), format!("must be finite, got {x}")))
+    }
+}
+
+fn array<const K: usize>(values: &[f64], base: u32) -> Result<[f64; K], ModelError> {
+    let mut a = [0.0; K];
+    for (j, slot) in a.iter_mut().enumerate() {
+        *slot = finite(values, base + j as u32)?;
+    }
+    Ok(a)
+}
+
+fn build_stiffness(values: &[f64]) -> Result<Stiffness, ModelError> {
+    let model = param(values, vr::STIFFNESS_MODEL);
+    match model as i32 {
+        1 => Ok(Stiffness::Constant { k: positive(values, vr::K_MEAN)? }),
+        2 => {
+            let k_mean = positive(values, vr::K_MEAN)?;
+            let kc = array::<N_HARMONICS>(values, vr::K_COS)?;
+            let ks = array::<N_HARMONICS>(values, vr::K_SIN)?;
+            let amp: f64 = kc.iter().chain(ks.iter()).map(|v| v.abs()).sum();
+            if amp >= k_mean {
+                return Err(ModelError::var(
+                    "mesh.k_cos",
+                    format!("sum of |mesh.k_cos[j]| + |mesh.k_sin[j]| = {amp} must be < mesh.k_mean = {k_mean} so the stiffness stays > 0"),
+                ));
+            }
+            Ok(Stiffness::fourier(k_mean, kc, ks))
+        }
+        3 | 4 => {
+            let eps = finite(values, vr::CONTACT_RATIO)?;
+            if !(1.0..2.0).contains(&eps) {
+                return Err(ModelError::var("mesh.contactRatio", format!("must be in [1, 2), got {eps}")));
+            }
+            let k_min = positive(values, vr::K_MIN)?;
+            let k_max = positive(values, vr::K_MAX)?;
+            if model as i32 == 3 {
+                return Ok(Stiffness::rectangular(eps, k_min, k_max));
+            }
+            let r = non_negative(values, vr::RAMP)?;
+            let r_max = (eps - 1.0).min(2.0 - eps);
+            if r > 0.0 && r >= r_max {
+                return Err(ModelError::var(
+                    "mesh.rampFraction",
+                    format!("must be < min(contactRatio - 1, 2 - contactRatio) = {r_max}, got {r}"),
+                ));
+            }
+            Ok(Stiffness::trapezoidal(eps, k_min, k_max, r))
+        }
+        _ => Err(ModelError::var("mesh.stiffnessModel", format!("must be 1, 2, 3 or 4, got {model}"))),
+    }
+}
+
+impl GearStage {
+    fn outputs(&self, inputs: &[InputSignal]) -> Vec<f64> {
+        let mut sys = self.sys.clone();
+        sys.inputs = [inputs[0], inputs[1]];
+        let (y, mode) = self.integ.state_at(self.t);
+        let v = sys.eval(&mode, self.t, &y);
+        let s = &sys;
+        let stored = 0.5 * (s.j_a * y[W] * y[W] + s.j_b * v.w_b * v.w_b + v.k * v.g * v.g);
+        let st = &self.integ.stats;
+        let sat = |n: u64| n.min(i32::MAX as u64) as f64;
+        vec![
+            y[PHI],
+            (s.rb_a * y[PHI] - y[DELTA]) / s.rb_b,
+            y[W],
+            v.w_b,
+            v.a_a,
+            v.a_b,
+            y[DELTA],
+            v.e,
+            v.f,
+            v.k,
+            stored,
+            y[E_DISS],
+            y[E_IN],
+            y[E_EXC],
+            mode.contact.code(v.x) as f64,
+            sat(mode.impacts),
+            sat(st.steps),
+            sat(st.rhs_evals),
+        ]
+    }
+}
+
+impl Model for GearStage {
+    const NAME: &'static str = "GearStage";
+    const GUID: &'static str = "{5b0e3c2a-9f1d-4c6e-8a7b-3d2f1e0c9a01}";
+    const DESCRIPTION: &'static str =
+        "Spur-gear stage: backlash, time-varying mesh stiffness, transmission error and mesh damping";
+
+    fn variables() -> &'static [Variable] {
+        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+        TABLE.get_or_init(build_table)
+    }
+
+    fn enumerations() -> &'static [Enumeration] {
+        &ENUMS
+    }
+
+    fn initialize(values: &[f64], inputs: &[InputSignal], t0: f64, _tolerance: Option<f64>) -> Result<Self, ModelError> {
+        let j_a = positive(values, vr::J_A)?;
+        let j_b = positive(values, vr::J_B)?;
+        let rb_a = positive(values, vr::RB_A)?;
+        let rb_b = positive(values, vr::RB_B)?;
+        let z_a = positive(values, vr::Z_A)?;
+        positive(values, vr::Z_B)?;
+        let b = 0.5 * non_negative(values, vr::BACKLASH)?;
+        let damping = MeshDamping {
+            d: non_negative(values, vr::D)?,
+            d_gap: non_negative(values, vr::D_GAP)?,
+            no_pulling: param(values, vr::NO_PULLING) != 0.0,
+        };
+        let exc = param(values, vr::EXCITATION);
+        if exc != 1.0 && exc != 2.0 {
+            return Err(ModelError::var("excitation", format!("must be 1 (angle) or 2 (time), got {exc}")));
+        }
+        let w_ref = finite(values, vr::W_REF)?;
+        let phase0 = finite(values, vr::PHASE0)?;
+        let stiffness = build_stiffness(values)?;
+        let te = TransmissionError::new(
+            &array::<N_TE>(values, vr::TE_AMPLITUDE)?,
+            &array::<N_TE>(values, vr::TE_ORDER)?,
+            &array::<N_TE>(values, vr::TE_PHASE)?,
+        );
+        let phi0 = finite(values, vr::PHI_A_START)?;
+        let w0 = finite(values, vr::W_A_START)?;
+        let delta_start = finite(values, vr::DELTA_START)?;
+        let rtol = positive(values, vr::RTOL)?;
+        if !(1e-14..=0.1).contains(&rtol) {
+            return Err(ModelError::var("rtol", format!("must be in [1e-14, 0.1], got {rtol}")));
+        }
+        let max_step = positive(values, vr::MAX_STEP)?;
+        for (i, u) in inputs.iter().enumerate() {
+            if !u.value.is_finite() {
+                return Err(ModelError::var(name(i as u32), format!("input must be finite, got {}", u.value)));
+            }
+        }
+        let sys = Mesh {
+            j_a,
+            j_b,
+            rb_a,
+            rb_b,
+            z_a,
+            b,
+            damping,
+            time_driven: exc == 2.0,
+            w_ref,
+            phase0,
+            stiffness,
+            te,
+            inv_m: 1.0 / reduced_mass(j_a, rb_a, j_b, rb_b),
+            inputs: [inputs[0], inputs[1]],
+        };
+        let mut y = State::from([phi0, w0, delta_start, 0.0, 0.0, 0.0, 0.0]);
+        if param(values, vr::START_EQ) != 0.0 {
+            // Equilibrium in the frame that the start torques accelerate as a whole:
+            // delta'' = 0  <=>  k(phase0)*g(x) = F_s.
+            let m_red = 1.0 / sys.inv_m;
+            let f_s = static_mesh_force(m_red, j_a, rb_a, sys.inputs[0].at(t0), j_b, rb_b, sys.inputs[1].at(t0));
+            let phase = sys.phase(t0, &y);
+            let k0 = sys.stiffness.at(phase);
+            let x_eq = f_s / k0 + b * f_s.signum() * (f_s != 0.0) as i32 as f64;
+            let (th, _) = sys.theta(t0, &y);
+            y[DELTA] = x_eq + sys.te.eval(th).0;
+        }
+        let mode = sys.classify(t0, &y, 0);
+        // Absolute tolerances: rtol times a nominal value per state.
+        let l = (2.0 * b).max(sys.te.amplitude_sum()).max(1e-6);
+        let k_ref = sys.k_ref();
+        let w_n = (k_ref * sys.inv_m).sqrt();
+        let e_ref = (0.5 * k_ref * l * l).max(0.5 * (j_a + j_b * (rb_a / rb_b).powi(2)) * w0 * w0);
+        let nominal = State::from([1.0, w0.abs().max(1.0), l, l * w_n, e_ref, e_ref, e_ref]);
+        let integ = Integrator::new(&sys, t0, y, mode, rtol, nominal * rtol, max_step);
+        let mut gs = GearStage { sys, integ, t: t0, out: Vec::new() };
+        gs.out = gs.outputs(inputs);
+        Ok(gs)
+    }
+
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+        let u = [inputs[0], inputs[1]];
+        let changed = u != self.sys.inputs;
+        if changed {
+            self.sys.inputs = u;
+            self.integ.rollback(&self.sys, self.t);
+        }
+        let target = t + h;
+        self.integ.advance(&self.sys, target, changed).map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
+        self.t = target;
+        self.out = self.outputs(inputs);
+        Ok(())
+    }
+
+    fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
+        let i = (v - vr::PHI_A) as usize;
+        if inputs[..2] == self.sys.inputs {
+            self.out[i]
+        } else {
+            self.outputs(inputs)[i]
+        }
+    }
+
+    fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {
+        if order != 1 || !(vr::PHI_A..=vr::E_EXCITATION).contains(&v) {
+            return None;
+        }
+        let mut sys = self.sys.clone();
+        sys.inputs = [inputs[0], inputs[1]];
+        let (y, mode) = self.integ.state_at(self.t);
+        let t = self.t;
+        let v0 = sys.eval(&mode, t, &y);
+        let dy = sys.derivatives(&y, &v0);
+        // Outputs that are not states: central difference along the trajectory.
+        let along = |f: &dyn Fn(&Eval) -> f64| {
+            let eps = 1e-8;
+            let vp = sys.eval(&mode, t + eps, &(y + dy * eps));
+            let vm = sys.eval(&mode, t - eps, &(y - dy * eps));
+            (f(&vp) - f(&vm)) / (2.0 * eps)
+        };
+        Some(match v {
+            vr::PHI_A => y[W],
+            vr::PHI_B => v0.w_b,
+            vr::W_A => v0.a_a,
+            vr::W_B => v0.a_b,
+            vr::DELTA => y[DDELTA],
+            vr::TE => v0.e_dot,
+            vr::K => v0.dk * v0.phase_dot,
+            vr::E_STORED => dy[E_IN] - dy[E_DISS] + dy[E_EXC],
+            vr::E_DISSIPATED => dy[E_DISS],
+            vr::E_INPUT => dy[E_IN],
+            vr::E_EXCITATION => dy[E_EXC],
+            vr::A_A => along(&|e| e.a_a),
+            vr::A_B => along(&|e| e.a_b),
+            vr::FORCE => along(&|e| e.f),
+            _ => return None,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests;

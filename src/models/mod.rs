@@ -1,1 +1,174 @@
+//! Models layer: one file per FMU. A model holds its states, derivatives, events and a
+//! table of variables, and plugs into the FMI layer through the [`Model`] trait. It knows
+//! the physics and the integrator, never the FMI C API.
 pub mod gear_stage;
+
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+
+/// Scalar type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    /// Integer-valued, with a declared Enumeration type (name in [`Model::enumerations`]).
+    Enumeration(&'static str),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Parameter fixed after initialization.
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+/// One row of a model's variable table. Value references are the row index.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub kind: Kind,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// Start value (parameters and inputs); Booleans as 0/1.
+    pub start: Option<f64>,
+    pub unit: &'static str,
+    pub description: String,
+    /// For outputs: the inputs (value references) it depends on directly.
+    pub depends_on: Vec<u32>,
+}
+
+/// A declared Enumeration type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Enumeration {
+    pub name: &'static str,
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+/// An input signal, extrapolated by its derivatives (FMI `canInterpolateInputs`):
+/// `u(t) = value + d1*(t - t_ref) + d2*(t - t_ref)^2/2`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct InputSignal {
+    pub value: f64,
+    pub t_ref: f64,
+    pub der: [f64; 2],
+}
+
+impl InputSignal {
+    #[inline]
+    pub fn at(&self, t: f64) -> f64 {
+        let dt = t - self.t_ref;
+        self.value + dt * (self.der[0] + 0.5 * dt * self.der[1])
+    }
+
+    /// `du/dt` at `t`.
+    #[inline]
+    pub fn rate(&self, t: f64) -> f64 {
+        self.der[0] + (t - self.t_ref) * self.der[1]
+    }
+
+    pub fn is_constant(&self) -> bool {
+        self.der == [0.0, 0.0]
+    }
+}
+
+/// A rejected value or failed computation, naming the variable where there is one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub variable: Option<String>,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn var(name: &str, message: impl Into<String>) -> Self {
+        ModelError { variable: Some(name.to_string()), message: message.into() }
+    }
+    pub fn msg(message: impl Into<String>) -> Self {
+        ModelError { variable: None, message: message.into() }
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.variable {
+            Some(v) => write!(f, "{v}: {}", self.message),
+            None => write!(f, "{}", self.message),
+        }
+    }
+}
+
+/// Static information and behaviour of one FMU model.
+pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    /// Model name and FMI `modelIdentifier`.
+    const NAME: &'static str;
+    const GUID: &'static str;
+    const DESCRIPTION: &'static str;
+
+    /// The variable table; row `i` has value reference `i`.
+    fn variables() -> &'static [Variable];
+
+    /// Declared Enumeration types.
+    fn enumerations() -> &'static [Enumeration] {
+        &[]
+    }
+
+    /// Builds the model from the parameter values (`values[vr]`) and the inputs at `t0`,
+    /// validating every parameter. `tolerance` is the master's, if it gave one.
+    fn initialize(values: &[f64], inputs: &[InputSignal], t0: f64, tolerance: Option<f64>) -> Result<Self, ModelError>;
+
+    /// Advances from `t` to `t + h` with the given inputs.
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError>;
+
+    /// Value of output `vr` at the current time.
+    fn output(&self, vr: u32, inputs: &[InputSignal]) -> f64;
+
+    /// `order`-th time derivative of output `vr` (order >= 1), if the model provides it.
+    fn output_derivative(&self, vr: u32, order: i32, inputs: &[InputSignal]) -> Option<f64>;
+}
+
+/// Helper to build variable tables with value reference = row index.
+#[derive(Default)]
+pub struct TableBuilder {
+    pub rows: Vec<Variable>,
+}
+
+impl TableBuilder {
+    fn push(&mut self, name: &str, kind: Kind, causality: Causality, variability: Variability, start: Option<f64>, unit: &'static str, description: &str) -> u32 {
+        let vr = self.rows.len() as u32;
+        self.rows.push(Variable {
+            name: name.to_string(),
+            vr,
+            kind,
+            causality,
+            variability,
+            start,
+            unit,
+            description: description.to_string(),
+            depends_on: Vec::new(),
+        });
+        vr
+    }
+
+    pub fn input(&mut self, name: &str, unit: &'static str, description: &str) -> u32 {
+        self.push(name, Kind::Real, Causality::Input, Variability::Continuous, Some(0.0), unit, description)
+    }
+
+    pub fn output(&mut self, name: &str, kind: Kind, unit: &'static str, description: &str, depends_on: &[u32]) -> u32 {
+        let variability = if kind == Kind::Real { Variability::Continuous } else { Variability::Discrete };
+        let vr = self.push(name, kind, Causality::Output, variability, None, unit, description);
+        self.rows[vr as usize].depends_on = depends_on.to_vec();
+        vr
+    }
+
+    pub fn parameter(&mut self, name: &str, kind: Kind, start: f64, unit: &'static str, description: &str) -> u32 {
+        self.push(name, kind, Causality::Parameter, Variability::Fixed, Some(start), unit, description)
+    }
+}
