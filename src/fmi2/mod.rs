@@ -1,1 +1,9 @@
-
+//! FMI 2.0 Co-Simulation layer, written once for all models: exported C functions, the
+//! instance state machine, value-reference dispatch, the logger, FMU-state
+//! get/set/serialize, and the modelDescription writer.
+pub mod exports;
+pub mod instance;
+pub mod logger;
+pub mod model_description;
+pub mod registry;
+pub mod types;

@@ -1,0 +1,425 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="GearStage" guid="{5b0e3c2a-9f1d-4c6e-8a7b-3d2f1e0c9a01}" description="Spur-gear stage: backlash, time-varying mesh stiffness, transmission error and mesh damping" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="GearStage" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1"><BaseUnit/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="GearFMU.StiffnessModel">
+      <Enumeration>
+        <Item name="constant" value="1" description="constant mesh.k_mean"/>
+        <Item name="fourier" value="2" description="Fourier series in the mesh phase"/>
+        <Item name="rectangular" value="3" description="single/double tooth contact from mesh.contactRatio"/>
+        <Item name="trapezoidal" value="4" description="rectangular with linear ramps of mesh.rampFraction"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="GearFMU.Excitation">
+      <Enumeration>
+        <Item name="angle" value="1" description="phase follows the pinion angle phi_a"/>
+        <Item name="time" value="2" description="phi_a replaced by w_ref*t in every excitation"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
+    <Category name="logStatusWarning" description="messages returned with fmi2Warning"/>
+    <Category name="logStatusError" description="messages returned with fmi2Error or fmi2Fatal"/>
+    <Category name="logAll" description="every FMI call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="flange_a.tau" valueReference="0" description="torque the outside applies to the pinion" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="flange_b.tau" valueReference="1" description="torque the outside applies to the wheel" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="flange_a.phi" valueReference="2" description="pinion angle" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="flange_b.phi" valueReference="3" description="wheel angle" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="flange_a.w" valueReference="4" description="pinion speed" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="flange_b.w" valueReference="5" description="wheel speed" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="flange_a.a" valueReference="6" description="pinion acceleration" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="flange_b.a" valueReference="7" description="wheel acceleration" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="mesh.delta" valueReference="8" description="mesh deflection rb_a*phi_a - rb_b*phi_b" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="mesh.te" valueReference="9" description="static transmission error e" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="mesh.force" valueReference="10" description="mesh force on the line of action" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="mesh.k" valueReference="11" description="current mesh stiffness" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="energy.stored" valueReference="12" description="kinetic + mesh spring energy" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="energy.dissipated" valueReference="13" description="energy dissipated by mesh damping" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="energy.input" valueReference="14" description="work of the flange torques" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="energy.excitation" valueReference="15" description="work of transmission error and stiffness variation" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="mesh.contact" valueReference="16" description="1 drive flank, 0 gap, -1 back flank" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="mesh.impacts" valueReference="17" description="count of contact onsets" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="solver.steps" valueReference="18" description="accepted internal solver steps" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="solver.rhsEvaluations" valueReference="19" description="right-hand-side evaluations" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="J_a" valueReference="20" description="pinion inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0011"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="J_b" valueReference="21" description="wheel inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.12"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="rb_a" valueReference="22" description="pinion base radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0328892417275068"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="rb_b" valueReference="23" description="wheel base radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1996846819170055"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="z_a" valueReference="24" description="pinion teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="14"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="z_b" valueReference="25" description="wheel teeth" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="85"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="backlash" valueReference="26" description="total backlash on the line of action (half gap b = backlash/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0002"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="mesh.d" valueReference="27" description="mesh damping in contact" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="2666.15313437827"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="mesh.d_gap" valueReference="28" description="damping in the backlash gap (oil film)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="mesh.noPulling" valueReference="29" description="contact force never pulls the teeth together (Modelica ElastoBacklash)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="excitation" valueReference="30" description="1 angle-driven, 2 time-driven (phi_a -&gt; w_ref*t)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="GearFMU.Excitation" start="1"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="w_ref" valueReference="31" description="reference pinion speed of the time-driven excitation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="151.84364492350667"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="mesh.phase0" valueReference="32" description="mesh phase at phi_a = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="mesh.stiffnessModel" valueReference="33" description="1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="GearFMU.StiffnessModel" start="2"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="mesh.k_mean" valueReference="34" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="503000000.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="mesh.contactRatio" valueReference="35" description="contact ratio, 1 &lt;= eps &lt; 2 (models 3, 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.569"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="mesh.k_min" valueReference="36" description="single-pair stiffness (models 3, 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="359580653.77902734"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="mesh.k_max" valueReference="37" description="two-pair stiffness (models 3, 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="611635743.7983116"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="mesh.rampFraction" valueReference="38" description="ramp width as a fraction of a mesh cycle (model 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="phi_a_start" valueReference="39" description="initial pinion angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="w_a_start" valueReference="40" description="initial pinion speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="delta_start" valueReference="41" description="initial mesh deflection" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="startInEquilibrium" valueReference="42" description="start at the static equilibrium deflection under the start torques" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="rtol" valueReference="43" description="solver relative tolerance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-8"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="maxStep" valueReference="44" description="largest internal solver step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="mesh.k_cos[1]" valueReference="45" description="cosine coefficient of harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="32700000.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="mesh.k_cos[2]" valueReference="46" description="cosine coefficient of harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="mesh.k_cos[3]" valueReference="47" description="cosine coefficient of harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="mesh.k_cos[4]" valueReference="48" description="cosine coefficient of harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="mesh.k_cos[5]" valueReference="49" description="cosine coefficient of harmonic 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="mesh.k_cos[6]" valueReference="50" description="cosine coefficient of harmonic 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="mesh.k_cos[7]" valueReference="51" description="cosine coefficient of harmonic 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="mesh.k_cos[8]" valueReference="52" description="cosine coefficient of harmonic 8" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="mesh.k_sin[1]" valueReference="53" description="sine coefficient of harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="mesh.k_sin[2]" valueReference="54" description="sine coefficient of harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="mesh.k_sin[3]" valueReference="55" description="sine coefficient of harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="mesh.k_sin[4]" valueReference="56" description="sine coefficient of harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="mesh.k_sin[5]" valueReference="57" description="sine coefficient of harmonic 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="mesh.k_sin[6]" valueReference="58" description="sine coefficient of harmonic 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="mesh.k_sin[7]" valueReference="59" description="sine coefficient of harmonic 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="mesh.k_sin[8]" valueReference="60" description="sine coefficient of harmonic 8" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="te.amplitude[1]" valueReference="61" description="transmission error amplitude 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1e-5"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="te.amplitude[2]" valueReference="62" description="transmission error amplitude 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="te.amplitude[3]" valueReference="63" description="transmission error amplitude 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="te.amplitude[4]" valueReference="64" description="transmission error amplitude 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="te.amplitude[5]" valueReference="65" description="transmission error amplitude 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="te.amplitude[6]" valueReference="66" description="transmission error amplitude 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="te.amplitude[7]" valueReference="67" description="transmission error amplitude 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="te.amplitude[8]" valueReference="68" description="transmission error amplitude 8" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="te.order[1]" valueReference="69" description="order 1 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="14.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="te.order[2]" valueReference="70" description="order 2 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="28.0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="te.order[3]" valueReference="71" description="order 3 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="42.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="te.order[4]" valueReference="72" description="order 4 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="56.0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="te.order[5]" valueReference="73" description="order 5 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="70.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="te.order[6]" valueReference="74" description="order 6 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="84.0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="te.order[7]" valueReference="75" description="order 7 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="98.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="te.order[8]" valueReference="76" description="order 8 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="112.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="te.phase[1]" valueReference="77" description="phase of transmission error 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="te.phase[2]" valueReference="78" description="phase of transmission error 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="te.phase[3]" valueReference="79" description="phase of transmission error 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="te.phase[4]" valueReference="80" description="phase of transmission error 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="te.phase[5]" valueReference="81" description="phase of transmission error 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="te.phase[6]" valueReference="82" description="phase of transmission error 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="te.phase[7]" valueReference="83" description="phase of transmission error 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="te.phase[8]" valueReference="84" description="phase of transmission error 8" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="8" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

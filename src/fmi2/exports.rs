@@ -1,0 +1,569 @@
+//! The 34 exported `fmi2*` functions of the common and Co-Simulation API.
+//!
+//! Every function catches panics ([`guard`]): a panic becomes `fmi2Fatal` with a logged
+//! message, and the instance refuses further calls. Pointers from the master are checked for
+//! NULL; an instance pointer carries a magic number so a freed or foreign pointer is refused.
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+use super::instance::{FmuInstance, Phase};
+use super::logger::{Category, Logger};
+use super::registry;
+use super::types::*;
+use std::ffi::CStr;
+use std::os::raw::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+const INSTANCE_MAGIC: u64 = 0x6765_6172_666d_7532; // "gearfmu2"
+const STATE_MAGIC: u64 = 0x6765_6172_7374_6174; // "gearstat"
+/// Header of a serialized FMU state: magic, format version, GUID length, GUID.
+const STATE_FORMAT: u32 = 1;
+
+/// What the component pointer points to.
+pub struct Component {
+    magic: u64,
+    fatal: bool,
+    inst: Box<dyn FmuInstance>,
+}
+
+/// What an `fmi2FMUstate` points to.
+struct SavedState {
+    magic: u64,
+    guid: &'static str,
+    bytes: Vec<u8>,
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".into()
+    }
+}
+
+/// Runs `f` on the instance behind `c`: NULL or foreign pointers give `fmi2Error`, an `Err`
+/// is logged and gives `fmi2Error` (error state), a panic gives `fmi2Fatal`.
+pub fn guard(c: fmi2Component, api: &str, f: impl FnOnce(&mut dyn FmuInstance) -> Result<fmi2Status, String>) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error;
+    }
+    let comp = c as *mut Component;
+    // SAFETY: a non-NULL component was returned by fmi2Instantiate and not yet freed (the
+    // FMI contract); the magic number catches most violations of that contract.
+    let comp = unsafe { &mut *comp };
+    if comp.magic != INSTANCE_MAGIC {
+        return fmi2Error;
+    }
+    if comp.fatal {
+        comp.inst.logger().log(fmi2Fatal, Category::Error, &format!("{api}: the instance is in the fatal state after an internal error"));
+        return fmi2Error;
+    }
+    let inst = &mut *comp.inst;
+    if inst.logger().enabled(Category::All) {
+        inst.logger().log(fmi2OK, Category::All, api);
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+        Ok(Ok(s)) => s,
+        Ok(Err(msg)) => {
+            let inst = &mut *comp.inst;
+            inst.logger().log(fmi2Error, Category::Error, &msg);
+            inst.set_error();
+            fmi2Error
+        }
+        Err(p) => {
+            comp.fatal = true;
+            let msg = format!("{api}: internal error (panic): {}", panic_text(&*p));
+            // The logger itself may be what panicked; never let that escape.
+            let _ = catch_unwind(AssertUnwindSafe(|| comp.inst.logger().log(fmi2Fatal, Category::Error, &msg)));
+            fmi2Fatal
+        }
+    }
+}
+
+/// Like [`guard`] for functions that need no instance.
+fn guard_free<T>(fallback: T, f: impl FnOnce() -> T) -> T {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or(fallback)
+}
+
+fn ok(r: Result<(), String>) -> Result<fmi2Status, String> {
+    r.map(|_| fmi2OK)
+}
+
+/// Borrows a C array of `n` elements; `n = 0` allows NULL.
+///
+/// # Safety
+/// `p` must point to `n` valid elements when `n > 0`.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: the caller guarantees `n` valid elements at `p`.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// # Safety
+/// `p` must point to `n` writable elements when `n > 0`.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: the caller guarantees `n` writable elements at `p`.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// # Safety
+/// `s` must be NULL or a NUL-terminated string.
+unsafe fn string(s: fmi2String) -> Option<String> {
+    if s.is_null() {
+        return None;
+    }
+    // SAFETY: the caller guarantees a NUL-terminated string.
+    Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+}
+
+static TYPES_PLATFORM: &CStr = c"default";
+static VERSION: &CStr = c"2.0";
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    _fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    guard_free(std::ptr::null_mut(), || {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-NULL `functions` points to the master's callback struct; we copy it.
+        let callbacks = unsafe { *functions };
+        // SAFETY: instanceName and fmuGUID are NULL or NUL-terminated strings (FMI contract).
+        let (name, guid) = unsafe { (string(instanceName), string(fmuGUID)) };
+        let logger = Logger::new(callbacks, name.as_deref().unwrap_or(""), loggingOn != 0);
+        let fail = |msg: String| {
+            logger.log(fmi2Error, Category::Error, &msg);
+            std::ptr::null_mut()
+        };
+        let Some(name) = name.filter(|n| !n.is_empty()) else {
+            return fail("fmi2Instantiate: instanceName must be a non-empty string".into());
+        };
+        if fmuType != fmi2CoSimulation {
+            return fail(format!("fmi2Instantiate: '{name}': only Co-Simulation is supported (fmuType = {fmuType})"));
+        }
+        let guid = guid.unwrap_or_default();
+        match registry::instantiate(&guid, logger) {
+            Ok(inst) => Box::into_raw(Box::new(Component { magic: INSTANCE_MAGIC, fatal: false, inst })) as fmi2Component,
+            Err(logger) => {
+                logger.log(fmi2Error, Category::Error, &format!("fmi2Instantiate: '{name}': unknown GUID {guid}"));
+                std::ptr::null_mut()
+            }
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    guard_free((), || {
+        if c.is_null() {
+            return;
+        }
+        let comp = c as *mut Component;
+        // SAFETY: `c` came from fmi2Instantiate (checked by the magic number) and is freed once:
+        // the magic is cleared before the box is dropped.
+        unsafe {
+            if (*comp).magic != INSTANCE_MAGIC {
+                return;
+            }
+            (*comp).magic = 0;
+            drop(Box::from_raw(comp));
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
+    guard(c, "fmi2SetDebugLogging", |inst| {
+        // SAFETY: `categories` holds `nCategories` strings (FMI contract).
+        let cats = unsafe { slice(categories, nCategories, "categories")? };
+        let names: Vec<String> = cats.iter().map(|&s| unsafe { string(s) }.unwrap_or_default()).collect();
+        inst.logger().set(loggingOn != 0, &names).map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    guard(c, "fmi2SetupExperiment", |inst| {
+        let tol = (toleranceDefined != 0).then_some(tolerance);
+        let stop = (stopTimeDefined != 0).then_some(stopTime);
+        ok(inst.setup_experiment(tol, startTime, stop))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    guard(c, "fmi2EnterInitializationMode", |inst| ok(inst.enter_initialization_mode()))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    guard(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()?;
+        inst.logger().log(fmi2OK, Category::Events, "initialized, entering step mode");
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    guard(c, "fmi2Terminate", |inst| ok(inst.terminate()))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    guard(c, "fmi2Reset", |inst| ok(inst.reset()))
+}
+
+macro_rules! getter {
+    ($fn:ident, $ty:ty, $method:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $ty) -> fmi2Status {
+            guard(c, stringify!($fn), |inst| {
+                // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract).
+                let (vr, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+                ok(inst.$method(vr, out))
+            })
+        }
+    };
+}
+
+macro_rules! setter {
+    ($fn:ident, $ty:ty, $method:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $ty) -> fmi2Status {
+            guard(c, stringify!($fn), |inst| {
+                // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract).
+                let (vr, v) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+                ok(inst.$method(vr, v))
+            })
+        }
+    };
+}
+
+getter!(fmi2GetReal, fmi2Real, get_real);
+getter!(fmi2GetInteger, fmi2Integer, get_integer);
+getter!(fmi2GetBoolean, fmi2Boolean, get_boolean);
+setter!(fmi2SetReal, fmi2Real, set_real);
+setter!(fmi2SetInteger, fmi2Integer, set_integer);
+setter!(fmi2SetBoolean, fmi2Boolean, set_boolean);
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *mut fmi2String) -> fmi2Status {
+    guard(c, "fmi2GetString", |_| {
+        if nvr == 0 {
+            return Ok(fmi2OK);
+        }
+        // SAFETY: `vr` holds `nvr` elements (FMI contract).
+        let vr = unsafe { slice(vr, nvr, "vr")? };
+        Err(format!("fmi2GetString: the model has no String variables (vr {})", vr[0]))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2String) -> fmi2Status {
+    guard(c, "fmi2SetString", |_| {
+        if nvr == 0 {
+            return Ok(fmi2OK);
+        }
+        // SAFETY: `vr` holds `nvr` elements (FMI contract).
+        let vr = unsafe { slice(vr, nvr, "vr")? };
+        Err(format!("fmi2SetString: the model has no String variables (vr {})", vr[0]))
+    })
+}
+
+fn state_ref<'a>(s: fmi2FMUstate, guid: &str) -> Result<&'a mut SavedState, String> {
+    if s.is_null() {
+        return Err("FMU state is NULL".into());
+    }
+    // SAFETY: a non-NULL state was created by fmi2GetFMUstate or fmi2DeSerializeFMUstate
+    // (FMI contract); the magic number catches most violations.
+    let st = unsafe { &mut *(s as *mut SavedState) };
+    if st.magic != STATE_MAGIC {
+        return Err("FMU state pointer is not a gearfmu state (or was freed)".into());
+    }
+    if st.guid != guid {
+        return Err(format!("FMU state belongs to model {} not {guid}", st.guid));
+    }
+    Ok(st)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    guard(c, "fmi2GetFMUstate", |inst| {
+        if FMUstate.is_null() {
+            return Err("fmi2GetFMUstate: FMUstate is NULL".into());
+        }
+        let bytes = inst.save_state();
+        let guid = inst.guid();
+        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
+        let slot = unsafe { &mut *FMUstate };
+        if !slot.is_null() {
+            let st = state_ref(*slot, guid).map_err(|e| format!("fmi2GetFMUstate: {e}"))?;
+            st.bytes = bytes;
+        } else {
+            *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, guid, bytes })) as fmi2FMUstate;
+        }
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    guard(c, "fmi2SetFMUstate", |inst| {
+        let st = state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+        let bytes = st.bytes.clone();
+        ok(inst.restore_state(&bytes))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    guard(c, "fmi2FreeFMUstate", |inst| {
+        if FMUstate.is_null() {
+            return Ok(fmi2OK);
+        }
+        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
+        let slot = unsafe { &mut *FMUstate };
+        if slot.is_null() {
+            return Ok(fmi2OK);
+        }
+        let st = state_ref(*slot, inst.guid()).map_err(|e| format!("fmi2FreeFMUstate: {e}"))?;
+        st.magic = 0;
+        // SAFETY: the state was created with Box::into_raw and is freed once (magic cleared).
+        drop(unsafe { Box::from_raw(st as *mut SavedState) });
+        *slot = std::ptr::null_mut();
+        Ok(fmi2OK)
+    })
+}
+
+fn serialized(st: &SavedState) -> Vec<u8> {
+    let mut out = Vec::with_capacity(16 + st.guid.len() + st.bytes.len());
+    out.extend_from_slice(&STATE_MAGIC.to_le_bytes());
+    out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
+    out.extend_from_slice(&(st.guid.len() as u32).to_le_bytes());
+    out.extend_from_slice(st.guid.as_bytes());
+    out.extend_from_slice(&st.bytes);
+    out
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    guard(c, "fmi2SerializedFMUstateSize", |inst| {
+        let st = state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
+        if size.is_null() {
+            return Err("fmi2SerializedFMUstateSize: size is NULL".into());
+        }
+        // SAFETY: `size` is a non-NULL writable size_t.
+        unsafe { *size = serialized(st).len() };
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+    guard(c, "fmi2SerializeFMUstate", |inst| {
+        let st = state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+        let data = serialized(st);
+        if size < data.len() {
+            return Err(format!("fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed", data.len()));
+        }
+        // SAFETY: the buffer holds `size` >= data.len() bytes (FMI contract).
+        let out = unsafe { slice_mut(serializedState as *mut u8, data.len(), "serializedState")? };
+        out.copy_from_slice(&data);
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    guard(c, "fmi2DeSerializeFMUstate", |inst| {
+        let api = "fmi2DeSerializeFMUstate";
+        // SAFETY: the buffer holds `size` bytes (FMI contract).
+        let data = unsafe { slice(serializedState as *const u8, size, "serializedState")? };
+        if FMUstate.is_null() {
+            return Err(format!("{api}: FMUstate is NULL"));
+        }
+        let guid = inst.guid();
+        let head = 16 + guid.len();
+        if data.len() < head
+            || data[0..8] != STATE_MAGIC.to_le_bytes()
+            || data[8..12] != STATE_FORMAT.to_le_bytes()
+            || data[12..16] != (guid.len() as u32).to_le_bytes()
+            || &data[16..head] != guid.as_bytes()
+        {
+            return Err(format!("{api}: the data is not a serialized state of this model (format {STATE_FORMAT})"));
+        }
+        let bytes = data[head..].to_vec();
+        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
+        let slot = unsafe { &mut *FMUstate };
+        match state_ref(*slot, guid) {
+            Ok(st) => st.bytes = bytes,
+            Err(_) => *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, guid, bytes })) as fmi2FMUstate,
+        }
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    guard(c, "fmi2GetDirectionalDerivative", |_| {
+        Err("fmi2GetDirectionalDerivative is not provided (providesDirectionalDerivative = false)".into())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    guard(c, "fmi2SetRealInputDerivatives", |inst| {
+        // SAFETY: the three arrays hold `nvr` elements (FMI contract).
+        let (vr, o, v) = unsafe { (slice(vr, nvr, "vr")?, slice(order, nvr, "order")?, slice(value, nvr, "value")?) };
+        ok(inst.set_input_derivatives(vr, o, v))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guard(c, "fmi2GetRealOutputDerivatives", |inst| {
+        // SAFETY: the three arrays hold `nvr` elements (FMI contract).
+        let (vr, o, v) = unsafe { (slice(vr, nvr, "vr")?, slice(order, nvr, "order")?, slice_mut(value, nvr, "value")?) };
+        ok(inst.get_output_derivatives(vr, o, v))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    guard(c, "fmi2DoStep", |inst| ok(inst.do_step(currentCommunicationPoint, communicationStepSize)))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    guard(c, "fmi2CancelStep", |_| Err("fmi2CancelStep: fmi2DoStep is synchronous, there is no step to cancel".into()))
+}
+
+fn status_query(inst: &mut dyn FmuInstance, api: &str) -> Result<(), String> {
+    match inst.phase() {
+        Phase::StepMode | Phase::Terminated | Phase::Error => Ok(()),
+        p => Err(format!("{api} is not allowed in state {p:?}")),
+    }
+}
+
+fn discard(inst: &mut dyn FmuInstance, msg: &str) -> Result<fmi2Status, String> {
+    inst.logger().log(fmi2Discard, Category::Warning, msg);
+    Ok(fmi2Discard)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
+    guard(c, "fmi2GetStatus", |inst| {
+        status_query(inst, "fmi2GetStatus")?;
+        discard(inst, &format!("fmi2GetStatus: status kind {s} is not available (fmi2DoStep never returns fmi2Pending)"))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    guard(c, "fmi2GetRealStatus", |inst| {
+        status_query(inst, "fmi2GetRealStatus")?;
+        if s != fmi2LastSuccessfulTime {
+            return discard(inst, &format!("fmi2GetRealStatus: status kind {s} is not a Real status"));
+        }
+        if value.is_null() {
+            return Err("fmi2GetRealStatus: value is NULL".into());
+        }
+        // SAFETY: `value` is a non-NULL writable fmi2Real.
+        unsafe { *value = inst.time() };
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+    guard(c, "fmi2GetIntegerStatus", |inst| {
+        status_query(inst, "fmi2GetIntegerStatus")?;
+        discard(inst, &format!("fmi2GetIntegerStatus: status kind {s} is not an Integer status"))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    guard(c, "fmi2GetBooleanStatus", |inst| {
+        status_query(inst, "fmi2GetBooleanStatus")?;
+        if s != fmi2Terminated {
+            return discard(inst, &format!("fmi2GetBooleanStatus: status kind {s} is not a Boolean status"));
+        }
+        if value.is_null() {
+            return Err("fmi2GetBooleanStatus: value is NULL".into());
+        }
+        // SAFETY: `value` is a non-NULL writable fmi2Boolean.
+        unsafe { *value = fmi2False };
+        Ok(fmi2OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+    guard(c, "fmi2GetStringStatus", |inst| {
+        status_query(inst, "fmi2GetStringStatus")?;
+        discard(inst, &format!("fmi2GetStringStatus: status kind {s} is not available (no asynchronous step)"))
+    })
+}

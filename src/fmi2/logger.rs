@@ -1,0 +1,81 @@
+//! The FMI logger: a copy of the master's callback struct plus the enabled log categories.
+use super::types::*;
+use std::ffi::CString;
+
+/// Log categories declared in every modelDescription.
+pub const CATEGORIES: [(&str, &str); 4] = [
+    ("logEvents", "contact changes, stiffness switches, state-machine transitions"),
+    ("logStatusWarning", "messages returned with fmi2Warning"),
+    ("logStatusError", "messages returned with fmi2Error or fmi2Fatal"),
+    ("logAll", "every FMI call"),
+];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    Events = 0,
+    Warning = 1,
+    Error = 2,
+    All = 3,
+}
+
+pub struct Logger {
+    callbacks: fmi2CallbackFunctions,
+    instance_name: CString,
+    logging_on: bool,
+    enabled: [bool; 4],
+}
+
+impl Logger {
+    pub fn new(callbacks: fmi2CallbackFunctions, instance_name: &str, logging_on: bool) -> Self {
+        let clean: String = instance_name.chars().filter(|&c| c != '\0').collect();
+        Logger {
+            callbacks,
+            instance_name: CString::new(clean).unwrap_or_default(),
+            logging_on,
+            enabled: [true; 4],
+        }
+    }
+
+    /// `fmi2SetDebugLogging`: with no categories all are switched; unknown names are an error.
+    pub fn set(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+        self.logging_on = on;
+        if categories.is_empty() {
+            self.enabled = [on; 4];
+            return Ok(());
+        }
+        for c in categories {
+            let i = CATEGORIES.iter().position(|(n, _)| n == c).ok_or_else(|| format!("unknown log category '{c}'"))?;
+            self.enabled[i] = on;
+        }
+        Ok(())
+    }
+
+    pub fn enabled(&self, cat: Category) -> bool {
+        self.logging_on && (self.enabled[cat as usize] || self.enabled[Category::All as usize])
+    }
+
+    /// Sends a message. Errors are always sent (a master that switched logging off still
+    /// learns why a call failed); other categories only when enabled.
+    pub fn log(&self, status: fmi2Status, cat: Category, msg: &str) {
+        let forced = cat == Category::Error;
+        if !(forced || self.enabled(cat)) {
+            return;
+        }
+        let Some(f) = self.callbacks.logger else { return };
+        let cat_name = CString::new(CATEGORIES[cat as usize].0).unwrap_or_default();
+        let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+        // SAFETY: `f` is the master's logger; every pointer passed is a valid NUL-terminated
+        // string that outlives the call, and the message goes through "%s" so a '%' in it is
+        // never read as a format directive.
+        unsafe {
+            f(
+                self.callbacks.componentEnvironment,
+                self.instance_name.as_ptr(),
+                status,
+                cat_name.as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr(),
+            )
+        }
+    }
+}

@@ -1,0 +1,166 @@
+//! Writes `modelDescription.xml` from a model's variable table. The committed files in
+//! `modelDescription/` are written by `cargo run --bin write-model-descriptions`, and a test
+//! (`tests/model_description.rs`) parses them with quick-xml and checks them against the table.
+use super::logger::CATEGORIES;
+use crate::models::{Causality, Kind, Model, Variability};
+use quick_xml::escape::escape;
+use std::fmt::Write;
+
+/// Units used by the models, with their SI base-unit exponents `(kg, m, s, rad)`.
+pub const UNITS: &[(&str, [i32; 4])] = &[
+    ("N.m", [1, 2, -2, 0]),
+    ("rad", [0, 0, 0, 1]),
+    ("rad/s", [0, 0, -1, 1]),
+    ("rad/s2", [0, 0, -2, 1]),
+    ("m", [0, 1, 0, 0]),
+    ("N", [1, 1, -2, 0]),
+    ("N/m", [1, 0, -2, 0]),
+    ("N.s/m", [1, 0, -1, 0]),
+    ("J", [1, 2, -2, 0]),
+    ("kg.m2", [1, 2, 0, 0]),
+    ("s", [0, 0, 1, 0]),
+    ("1", [0, 0, 0, 0]),
+];
+
+/// `xs:double` text that round-trips exactly.
+pub fn real(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn attr(out: &mut String, name: &str, value: &str) {
+    let _ = write!(out, " {name}=\"{}\"", escape(value));
+}
+
+/// The modelDescription of model `M`.
+pub fn model_description<M: Model>() -> String {
+    let vars = M::variables();
+    let mut s = String::new();
+    s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription");
+    attr(&mut s, "fmiVersion", "2.0");
+    attr(&mut s, "modelName", M::NAME);
+    attr(&mut s, "guid", M::GUID);
+    attr(&mut s, "description", M::DESCRIPTION);
+    attr(&mut s, "generationTool", concat!("gearfmu ", env!("CARGO_PKG_VERSION")));
+    attr(&mut s, "variableNamingConvention", "structured");
+    attr(&mut s, "numberOfEventIndicators", "0");
+    s.push_str(">\n  <CoSimulation");
+    for (k, v) in [
+        ("modelIdentifier", M::NAME),
+        ("needsExecutionTool", "false"),
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("canInterpolateInputs", "true"),
+        ("maxOutputDerivativeOrder", "1"),
+        ("canRunAsynchronuously", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("providesDirectionalDerivative", "false"),
+    ] {
+        attr(&mut s, k, v);
+    }
+    s.push_str("/>\n  <UnitDefinitions>\n");
+    for (name, [kg, m, sec, rad]) in UNITS.iter().filter(|(u, _)| vars.iter().any(|v| v.unit == *u)) {
+        let _ = write!(s, "    <Unit name=\"{}\"><BaseUnit", escape(*name));
+        for (k, e) in [("kg", kg), ("m", m), ("s", sec), ("rad", rad)] {
+            if *e != 0 {
+                let _ = write!(s, " {k}=\"{e}\"");
+            }
+        }
+        s.push_str("/></Unit>\n");
+    }
+    s.push_str("  </UnitDefinitions>\n");
+    if !M::enumerations().is_empty() {
+        s.push_str("  <TypeDefinitions>\n");
+        for e in M::enumerations() {
+            let _ = writeln!(s, "    <SimpleType name=\"{}\">\n      <Enumeration>", escape(e.name));
+            for (n, v, d) in e.items {
+                let _ = writeln!(s, "        <Item name=\"{}\" value=\"{v}\" description=\"{}\"/>", escape(*n), escape(*d));
+            }
+            s.push_str("      </Enumeration>\n    </SimpleType>\n");
+        }
+        s.push_str("  </TypeDefinitions>\n");
+    }
+    s.push_str("  <LogCategories>\n");
+    for (n, d) in CATEGORIES {
+        let _ = writeln!(s, "    <Category name=\"{n}\" description=\"{}\"/>", escape(d));
+    }
+    s.push_str("  </LogCategories>\n");
+    s.push_str("  <DefaultExperiment startTime=\"0.0\" stopTime=\"0.1\" stepSize=\"0.0001\"/>\n");
+    s.push_str("  <ModelVariables>\n");
+    for (i, v) in vars.iter().enumerate() {
+        let _ = write!(s, "    <!-- index {} -->\n    <ScalarVariable", i + 1);
+        attr(&mut s, "name", &v.name);
+        attr(&mut s, "valueReference", &v.vr.to_string());
+        attr(&mut s, "description", &v.description);
+        let (caus, var) = (causality(v.causality), variability(v.variability));
+        attr(&mut s, "causality", caus);
+        attr(&mut s, "variability", var);
+        if v.causality == Causality::Parameter {
+            attr(&mut s, "initial", "exact");
+        }
+        s.push_str(">\n      <");
+        let start = v.start.map(|x| match v.kind {
+            Kind::Real => real(x),
+            Kind::Integer | Kind::Enumeration(_) => format!("{}", x as i64),
+            Kind::Boolean => (if x != 0.0 { "true" } else { "false" }).to_string(),
+        });
+        match v.kind {
+            Kind::Real => {
+                s.push_str("Real");
+                if !v.unit.is_empty() {
+                    attr(&mut s, "unit", v.unit);
+                }
+            }
+            Kind::Integer => s.push_str("Integer"),
+            Kind::Boolean => s.push_str("Boolean"),
+            Kind::Enumeration(t) => {
+                s.push_str("Enumeration");
+                attr(&mut s, "declaredType", t);
+            }
+        }
+        if let Some(st) = start {
+            attr(&mut s, "start", &st);
+        }
+        s.push_str("/>\n    </ScalarVariable>\n");
+    }
+    s.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    let index = |vr: u32| vars.iter().position(|v| v.vr == vr).unwrap() + 1;
+    for (i, v) in vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
+        let deps: Vec<String> = v.depends_on.iter().map(|&d| index(d).to_string()).collect();
+        let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
+        let _ = write!(s, "      <Unknown index=\"{}\" dependencies=\"{}\"", i + 1, deps.join(" "));
+        if !kinds.is_empty() {
+            let _ = write!(s, " dependenciesKind=\"{}\"", kinds.join(" "));
+        }
+        s.push_str("/>\n");
+    }
+    s.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for (i, _) in vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
+        let _ = writeln!(s, "      <Unknown index=\"{}\"/>", i + 1);
+    }
+    s.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    s
+}
+
+pub fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+pub fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// modelDescription of every model, by name.
+pub fn all() -> Vec<(&'static str, String)> {
+    use crate::models::gear_stage::GearStage;
+    vec![(GearStage::NAME, model_description::<GearStage>())]
+}
