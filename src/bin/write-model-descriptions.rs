@@ -1,6 +1,8 @@
 //! Writes `modelDescription/<Model>.xml` for every model from its variable table.
 fn main() {
-    let dir = std::env::args().nth(1).unwrap_or_else(|| "modelDescription".into());
+    let dir = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "modelDescription".into());
     std::fs::create_dir_all(&dir).expect("create output folder");
     for (name, xml) in gearfmu::fmi2::model_description::all() {
         let path = format!("{dir}/{name}.xml");

@@ -43,7 +43,11 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 
 /// Runs `f` on the instance behind `c`: NULL or foreign pointers give `fmi2Error`, an `Err`
 /// is logged and gives `fmi2Error` (error state), a panic gives `fmi2Fatal`.
-pub fn guard(c: fmi2Component, api: &str, f: impl FnOnce(&mut dyn FmuInstance) -> Result<fmi2Status, String>) -> fmi2Status {
+pub fn guard(
+    c: fmi2Component,
+    api: &str,
+    f: impl FnOnce(&mut dyn FmuInstance) -> Result<fmi2Status, String>,
+) -> fmi2Status {
     if c.is_null() {
         return fmi2Error;
     }
@@ -55,7 +59,11 @@ pub fn guard(c: fmi2Component, api: &str, f: impl FnOnce(&mut dyn FmuInstance) -
         return fmi2Error;
     }
     if comp.fatal {
-        comp.inst.logger().log(fmi2Fatal, Category::Error, &format!("{api}: the instance is in the fatal state after an internal error"));
+        comp.inst.logger().log(
+            fmi2Fatal,
+            Category::Error,
+            &format!("{api}: the instance is in the fatal state after an internal error"),
+        );
         return fmi2Error;
     }
     let inst = &mut *comp.inst;
@@ -74,7 +82,9 @@ pub fn guard(c: fmi2Component, api: &str, f: impl FnOnce(&mut dyn FmuInstance) -
             comp.fatal = true;
             let msg = format!("{api}: internal error (panic): {}", panic_text(&*p));
             // The logger itself may be what panicked; never let that escape.
-            let _ = catch_unwind(AssertUnwindSafe(|| comp.inst.logger().log(fmi2Fatal, Category::Error, &msg)));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                comp.inst.logger().log(fmi2Fatal, Category::Error, &msg)
+            }));
             fmi2Fatal
         }
     }
@@ -167,13 +177,23 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return fail("fmi2Instantiate: instanceName must be a non-empty string".into());
         };
         if fmuType != fmi2CoSimulation {
-            return fail(format!("fmi2Instantiate: '{name}': only Co-Simulation is supported (fmuType = {fmuType})"));
+            return fail(format!(
+                "fmi2Instantiate: '{name}': only Co-Simulation is supported (fmuType = {fmuType})"
+            ));
         }
         let guid = guid.unwrap_or_default();
         match registry::instantiate(&guid, logger) {
-            Ok(inst) => Box::into_raw(Box::new(Component { magic: INSTANCE_MAGIC, fatal: false, inst })) as fmi2Component,
+            Ok(inst) => Box::into_raw(Box::new(Component {
+                magic: INSTANCE_MAGIC,
+                fatal: false,
+                inst,
+            })) as fmi2Component,
             Err(logger) => {
-                logger.log(fmi2Error, Category::Error, &format!("fmi2Instantiate: '{name}': unknown GUID {guid}"));
+                logger.log(
+                    fmi2Error,
+                    Category::Error,
+                    &format!("fmi2Instantiate: '{name}': unknown GUID {guid}"),
+                );
                 std::ptr::null_mut()
             }
         }
@@ -200,12 +220,22 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     guard(c, "fmi2SetDebugLogging", |inst| {
         // SAFETY: `categories` holds `nCategories` strings (FMI contract).
         let cats = unsafe { slice(categories, nCategories, "categories")? };
-        let names: Vec<String> = cats.iter().map(|&s| unsafe { string(s) }.unwrap_or_default()).collect();
-        inst.logger().set(loggingOn != 0, &names).map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
+        let names: Vec<String> = cats
+            .iter()
+            .map(|&s| unsafe { string(s) }.unwrap_or_default())
+            .collect();
+        inst.logger()
+            .set(loggingOn != 0, &names)
+            .map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
         Ok(fmi2OK)
     })
 }
@@ -228,14 +258,17 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2EnterInitializationMode", |inst| ok(inst.enter_initialization_mode()))
+    guard(c, "fmi2EnterInitializationMode", |inst| {
+        ok(inst.enter_initialization_mode())
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     guard(c, "fmi2ExitInitializationMode", |inst| {
         inst.exit_initialization_mode()?;
-        inst.logger().log(fmi2OK, Category::Events, "initialized, entering step mode");
+        inst.logger()
+            .log(fmi2OK, Category::Events, "initialized, entering step mode");
         Ok(fmi2OK)
     })
 }
@@ -253,7 +286,12 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 macro_rules! getter {
     ($fn:ident, $ty:ty, $method:ident) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $ty) -> fmi2Status {
+        pub unsafe extern "C" fn $fn(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $ty,
+        ) -> fmi2Status {
             guard(c, stringify!($fn), |inst| {
                 // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract).
                 let (vr, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
@@ -266,7 +304,12 @@ macro_rules! getter {
 macro_rules! setter {
     ($fn:ident, $ty:ty, $method:ident) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $ty) -> fmi2Status {
+        pub unsafe extern "C" fn $fn(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $ty,
+        ) -> fmi2Status {
             guard(c, stringify!($fn), |inst| {
                 // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract).
                 let (vr, v) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
@@ -284,26 +327,42 @@ setter!(fmi2SetInteger, fmi2Integer, set_integer);
 setter!(fmi2SetBoolean, fmi2Boolean, set_boolean);
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     guard(c, "fmi2GetString", |_| {
         if nvr == 0 {
             return Ok(fmi2OK);
         }
         // SAFETY: `vr` holds `nvr` elements (FMI contract).
         let vr = unsafe { slice(vr, nvr, "vr")? };
-        Err(format!("fmi2GetString: the model has no String variables (vr {})", vr[0]))
+        Err(format!(
+            "fmi2GetString: the model has no String variables (vr {})",
+            vr[0]
+        ))
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
     guard(c, "fmi2SetString", |_| {
         if nvr == 0 {
             return Ok(fmi2OK);
         }
         // SAFETY: `vr` holds `nvr` elements (FMI contract).
         let vr = unsafe { slice(vr, nvr, "vr")? };
-        Err(format!("fmi2SetString: the model has no String variables (vr {})", vr[0]))
+        Err(format!(
+            "fmi2SetString: the model has no String variables (vr {})",
+            vr[0]
+        ))
     })
 }
 
@@ -324,7 +383,10 @@ fn state_ref<'a>(s: fmi2FMUstate, guid: &str) -> Result<&'a mut SavedState, Stri
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     guard(c, "fmi2GetFMUstate", |inst| {
         if FMUstate.is_null() {
             return Err("fmi2GetFMUstate: FMUstate is NULL".into());
@@ -337,7 +399,11 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
             let st = state_ref(*slot, guid).map_err(|e| format!("fmi2GetFMUstate: {e}"))?;
             st.bytes = bytes;
         } else {
-            *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, guid, bytes })) as fmi2FMUstate;
+            *slot = Box::into_raw(Box::new(SavedState {
+                magic: STATE_MAGIC,
+                guid,
+                bytes,
+            })) as fmi2FMUstate;
         }
         Ok(fmi2OK)
     })
@@ -353,7 +419,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     guard(c, "fmi2FreeFMUstate", |inst| {
         if FMUstate.is_null() {
             return Ok(fmi2OK);
@@ -383,9 +452,14 @@ fn serialized(st: &SavedState) -> Vec<u8> {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     guard(c, "fmi2SerializedFMUstateSize", |inst| {
-        let st = state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
+        let st = state_ref(FMUstate, inst.guid())
+            .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
         if size.is_null() {
             return Err("fmi2SerializedFMUstateSize: size is NULL".into());
         }
@@ -396,12 +470,21 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     guard(c, "fmi2SerializeFMUstate", |inst| {
-        let st = state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+        let st =
+            state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
         let data = serialized(st);
         if size < data.len() {
-            return Err(format!("fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed", data.len()));
+            return Err(format!(
+                "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed",
+                data.len()
+            ));
         }
         // SAFETY: the buffer holds `size` >= data.len() bytes (FMI contract).
         let out = unsafe { slice_mut(serializedState as *mut u8, data.len(), "serializedState")? };
@@ -411,7 +494,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     guard(c, "fmi2DeSerializeFMUstate", |inst| {
         let api = "fmi2DeSerializeFMUstate";
         // SAFETY: the buffer holds `size` bytes (FMI contract).
@@ -427,14 +515,22 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedSta
             || data[12..16] != (guid.len() as u32).to_le_bytes()
             || &data[16..head] != guid.as_bytes()
         {
-            return Err(format!("{api}: the data is not a serialized state of this model (format {STATE_FORMAT})"));
+            return Err(format!(
+                "{api}: the data is not a serialized state of this model (format {STATE_FORMAT})"
+            ));
         }
         let bytes = data[head..].to_vec();
         // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
         let slot = unsafe { &mut *FMUstate };
         match state_ref(*slot, guid) {
             Ok(st) => st.bytes = bytes,
-            Err(_) => *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, guid, bytes })) as fmi2FMUstate,
+            Err(_) => {
+                *slot = Box::into_raw(Box::new(SavedState {
+                    magic: STATE_MAGIC,
+                    guid,
+                    bytes,
+                })) as fmi2FMUstate
+            }
         }
         Ok(fmi2OK)
     })
@@ -451,7 +547,10 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     guard(c, "fmi2GetDirectionalDerivative", |_| {
-        Err("fmi2GetDirectionalDerivative is not provided (providesDirectionalDerivative = false)".into())
+        Err(
+            "fmi2GetDirectionalDerivative is not provided (providesDirectionalDerivative = false)"
+                .into(),
+        )
     })
 }
 
@@ -465,7 +564,13 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ) -> fmi2Status {
     guard(c, "fmi2SetRealInputDerivatives", |inst| {
         // SAFETY: the three arrays hold `nvr` elements (FMI contract).
-        let (vr, o, v) = unsafe { (slice(vr, nvr, "vr")?, slice(order, nvr, "order")?, slice(value, nvr, "value")?) };
+        let (vr, o, v) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice(value, nvr, "value")?,
+            )
+        };
         ok(inst.set_input_derivatives(vr, o, v))
     })
 }
@@ -480,7 +585,13 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ) -> fmi2Status {
     guard(c, "fmi2GetRealOutputDerivatives", |inst| {
         // SAFETY: the three arrays hold `nvr` elements (FMI contract).
-        let (vr, o, v) = unsafe { (slice(vr, nvr, "vr")?, slice(order, nvr, "order")?, slice_mut(value, nvr, "value")?) };
+        let (vr, o, v) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice_mut(value, nvr, "value")?,
+            )
+        };
         ok(inst.get_output_derivatives(vr, o, v))
     })
 }
@@ -492,12 +603,16 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    guard(c, "fmi2DoStep", |inst| ok(inst.do_step(currentCommunicationPoint, communicationStepSize)))
+    guard(c, "fmi2DoStep", |inst| {
+        ok(inst.do_step(currentCommunicationPoint, communicationStepSize))
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    guard(c, "fmi2CancelStep", |_| Err("fmi2CancelStep: fmi2DoStep is synchronous, there is no step to cancel".into()))
+    guard(c, "fmi2CancelStep", |_| {
+        Err("fmi2CancelStep: fmi2DoStep is synchronous, there is no step to cancel".into())
+    })
 }
 
 fn status_query(inst: &mut dyn FmuInstance, api: &str) -> Result<(), String> {
@@ -513,7 +628,11 @@ fn discard(inst: &mut dyn FmuInstance, msg: &str) -> Result<fmi2Status, String> 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
     guard(c, "fmi2GetStatus", |inst| {
         status_query(inst, "fmi2GetStatus")?;
         discard(inst, &format!("fmi2GetStatus: status kind {s} is not available (fmi2DoStep never returns fmi2Pending)"))
@@ -521,11 +640,18 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, _val
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     guard(c, "fmi2GetRealStatus", |inst| {
         status_query(inst, "fmi2GetRealStatus")?;
         if s != fmi2LastSuccessfulTime {
-            return discard(inst, &format!("fmi2GetRealStatus: status kind {s} is not a Real status"));
+            return discard(
+                inst,
+                &format!("fmi2GetRealStatus: status kind {s} is not a Real status"),
+            );
         }
         if value.is_null() {
             return Err("fmi2GetRealStatus: value is NULL".into());
@@ -537,19 +663,33 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
     guard(c, "fmi2GetIntegerStatus", |inst| {
         status_query(inst, "fmi2GetIntegerStatus")?;
-        discard(inst, &format!("fmi2GetIntegerStatus: status kind {s} is not an Integer status"))
+        discard(
+            inst,
+            &format!("fmi2GetIntegerStatus: status kind {s} is not an Integer status"),
+        )
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     guard(c, "fmi2GetBooleanStatus", |inst| {
         status_query(inst, "fmi2GetBooleanStatus")?;
         if s != fmi2Terminated {
-            return discard(inst, &format!("fmi2GetBooleanStatus: status kind {s} is not a Boolean status"));
+            return discard(
+                inst,
+                &format!("fmi2GetBooleanStatus: status kind {s} is not a Boolean status"),
+            );
         }
         if value.is_null() {
             return Err("fmi2GetBooleanStatus: value is NULL".into());
@@ -561,9 +701,18 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     guard(c, "fmi2GetStringStatus", |inst| {
         status_query(inst, "fmi2GetStringStatus")?;
-        discard(inst, &format!("fmi2GetStringStatus: status kind {s} is not available (no asynchronous step)"))
+        discard(
+            inst,
+            &format!(
+                "fmi2GetStringStatus: status kind {s} is not available (no asynchronous step)"
+            ),
+        )
     })
 }

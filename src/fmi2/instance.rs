@@ -27,7 +27,12 @@ pub trait FmuInstance {
     fn logger(&mut self) -> &mut Logger;
     fn phase(&self) -> Phase;
     fn set_error(&mut self);
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult;
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult;
     fn enter_initialization_mode(&mut self) -> CallResult;
     fn exit_initialization_mode(&mut self) -> CallResult;
     fn terminate(&mut self) -> CallResult;
@@ -75,9 +80,21 @@ fn fresh_core<M: Model>() -> Core<M> {
     let inputs = vars
         .iter()
         .filter(|v| v.causality == Causality::Input)
-        .map(|v| InputSignal { value: v.start.unwrap_or(0.0), ..Default::default() })
+        .map(|v| InputSignal {
+            value: v.start.unwrap_or(0.0),
+            ..Default::default()
+        })
         .collect();
-    Core { phase: Phase::Instantiated, values, inputs, model: None, start_time: 0.0, stop_time: None, tolerance: None, time: 0.0 }
+    Core {
+        phase: Phase::Instantiated,
+        values,
+        inputs,
+        model: None,
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+        time: 0.0,
+    }
 }
 
 impl<M: Model> Instance<M> {
@@ -92,19 +109,28 @@ impl<M: Model> Instance<M> {
                 })
             })
             .collect();
-        Instance { logger, core: fresh_core::<M>(), input_slot }
+        Instance {
+            logger,
+            core: fresh_core::<M>(),
+            input_slot,
+        }
     }
 
     fn require(&self, allowed: &[Phase], what: &str) -> CallResult {
         if allowed.contains(&self.core.phase) {
             Ok(())
         } else {
-            Err(format!("{what} is not allowed in state {:?}", self.core.phase))
+            Err(format!(
+                "{what} is not allowed in state {:?}",
+                self.core.phase
+            ))
         }
     }
 
     fn var(&self, vr: u32) -> Result<&'static crate::models::Variable, String> {
-        M::variables().get(vr as usize).ok_or_else(|| format!("unknown value reference {vr}"))
+        M::variables()
+            .get(vr as usize)
+            .ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
     fn check_kind(v: &crate::models::Variable, want: &[Kind], api: &str) -> CallResult {
@@ -115,7 +141,10 @@ impl<M: Model> Instance<M> {
         if ok {
             Ok(())
         } else {
-            Err(format!("{api}: variable '{}' (vr {}) is of type {:?}", v.name, v.vr, v.kind))
+            Err(format!(
+                "{api}: variable '{}' (vr {}) is of type {:?}",
+                v.name, v.vr, v.kind
+            ))
         }
     }
 
@@ -126,7 +155,8 @@ impl<M: Model> Instance<M> {
             (Some(m), _) => Ok(std::borrow::Cow::Borrowed(m)),
             (None, Phase::InitializationMode) => {
                 let c = &self.core;
-                let m = M::initialize(&c.values, &c.inputs, c.start_time, c.tolerance).map_err(|e| e.to_string())?;
+                let m = M::initialize(&c.values, &c.inputs, c.start_time, c.tolerance)
+                    .map_err(|e| e.to_string())?;
                 Ok(std::borrow::Cow::Owned(m))
             }
             _ => Err("outputs are not available before initialization".into()),
@@ -134,17 +164,30 @@ impl<M: Model> Instance<M> {
     }
 
     fn get_values(&self, vr: &[u32], out: &mut [f64], kinds: &[Kind], api: &str) -> CallResult {
-        self.require(&[Phase::InitializationMode, Phase::StepMode, Phase::Terminated, Phase::Error], api)?;
+        self.require(
+            &[
+                Phase::InitializationMode,
+                Phase::StepMode,
+                Phase::Terminated,
+                Phase::Error,
+            ],
+            api,
+        )?;
         let mut model = None;
         for (i, &r) in vr.iter().enumerate() {
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
             out[i] = match v.causality {
                 Causality::Parameter => self.core.values[r as usize],
-                Causality::Input => self.core.inputs[self.input_slot[r as usize].unwrap()].at(self.core.time),
+                Causality::Input => {
+                    self.core.inputs[self.input_slot[r as usize].unwrap()].at(self.core.time)
+                }
                 Causality::Output => {
                     if model.is_none() {
-                        model = Some(self.output_model().map_err(|e| format!("{api}: '{}': {e}", v.name))?);
+                        model = Some(
+                            self.output_model()
+                                .map_err(|e| format!("{api}: '{}': {e}", v.name))?,
+                        );
                     }
                     model.as_ref().unwrap().output(r, &self.core.inputs)
                 }
@@ -154,7 +197,14 @@ impl<M: Model> Instance<M> {
     }
 
     fn set_values(&mut self, vr: &[u32], values: &[f64], kinds: &[Kind], api: &str) -> CallResult {
-        self.require(&[Phase::Instantiated, Phase::InitializationMode, Phase::StepMode], api)?;
+        self.require(
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepMode,
+            ],
+            api,
+        )?;
         for (&r, &x) in vr.iter().zip(values) {
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
@@ -162,23 +212,43 @@ impl<M: Model> Instance<M> {
                 return Err(format!("{api}: '{}' must be finite, got {x}", v.name));
             }
             match v.causality {
-                Causality::Output => return Err(format!("{api}: '{}' is an output and cannot be set", v.name)),
+                Causality::Output => {
+                    return Err(format!(
+                        "{api}: '{}' is an output and cannot be set",
+                        v.name
+                    ))
+                }
                 Causality::Parameter => {
                     if v.variability == Variability::Fixed && self.core.phase == Phase::StepMode {
                         return Err(format!("{api}: '{}' is a fixed parameter and cannot be set after initialization", v.name));
                     }
                     if let Kind::Enumeration(ty) = v.kind {
-                        let e = M::enumerations().iter().find(|e| e.name == ty).expect("declared enumeration");
+                        let e = M::enumerations()
+                            .iter()
+                            .find(|e| e.name == ty)
+                            .expect("declared enumeration");
                         if !e.items.iter().any(|it| it.1 as f64 == x) {
-                            let allowed: Vec<String> = e.items.iter().map(|it| format!("{}={}", it.1, it.0)).collect();
-                            return Err(format!("{api}: '{}' = {x} is not one of {}", v.name, allowed.join(", ")));
+                            let allowed: Vec<String> = e
+                                .items
+                                .iter()
+                                .map(|it| format!("{}={}", it.1, it.0))
+                                .collect();
+                            return Err(format!(
+                                "{api}: '{}' = {x} is not one of {}",
+                                v.name,
+                                allowed.join(", ")
+                            ));
                         }
                     }
                     self.core.values[r as usize] = x;
                 }
                 Causality::Input => {
                     let slot = self.input_slot[r as usize].unwrap();
-                    self.core.inputs[slot] = InputSignal { value: x, t_ref: self.core.time, der: [0.0, 0.0] };
+                    self.core.inputs[slot] = InputSignal {
+                        value: x,
+                        t_ref: self.core.time,
+                        der: [0.0, 0.0],
+                    };
                 }
             }
         }
@@ -203,19 +273,30 @@ impl<M: Model> FmuInstance for Instance<M> {
         self.core.phase = Phase::Error;
     }
 
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult {
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult {
         self.require(&[Phase::Instantiated], "fmi2SetupExperiment")?;
         if !start.is_finite() {
-            return Err(format!("fmi2SetupExperiment: startTime must be finite, got {start}"));
+            return Err(format!(
+                "fmi2SetupExperiment: startTime must be finite, got {start}"
+            ));
         }
         if let Some(s) = stop {
             if !(s.is_finite() && s >= start) {
-                return Err(format!("fmi2SetupExperiment: stopTime must be finite and >= startTime, got {s}"));
+                return Err(format!(
+                    "fmi2SetupExperiment: stopTime must be finite and >= startTime, got {s}"
+                ));
             }
         }
         if let Some(t) = tolerance {
             if !(t.is_finite() && t > 0.0) {
-                return Err(format!("fmi2SetupExperiment: tolerance must be finite and > 0, got {t}"));
+                return Err(format!(
+                    "fmi2SetupExperiment: tolerance must be finite and > 0, got {t}"
+                ));
             }
         }
         let c = &mut self.core;
@@ -251,7 +332,13 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn reset(&mut self) -> CallResult {
         self.require(
-            &[Phase::Instantiated, Phase::InitializationMode, Phase::StepMode, Phase::Terminated, Phase::Error],
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepMode,
+                Phase::Terminated,
+                Phase::Error,
+            ],
             "fmi2Reset",
         )?;
         self.core = fresh_core::<M>();
@@ -264,7 +351,12 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn get_integer(&self, vr: &[u32], out: &mut [i32]) -> CallResult {
         let mut tmp = vec![0.0; vr.len()];
-        self.get_values(vr, &mut tmp, &[Kind::Integer, Kind::Enumeration("")], "fmi2GetInteger")?;
+        self.get_values(
+            vr,
+            &mut tmp,
+            &[Kind::Integer, Kind::Enumeration("")],
+            "fmi2GetInteger",
+        )?;
         for (o, t) in out.iter_mut().zip(tmp) {
             *o = t as i32;
         }
@@ -286,7 +378,12 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> CallResult {
         let v: Vec<f64> = values.iter().map(|&x| x as f64).collect();
-        self.set_values(vr, &v, &[Kind::Integer, Kind::Enumeration("")], "fmi2SetInteger")
+        self.set_values(
+            vr,
+            &v,
+            &[Kind::Integer, Kind::Enumeration("")],
+            "fmi2SetInteger",
+        )
     }
 
     fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> CallResult {
@@ -296,21 +393,39 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn set_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> CallResult {
         let api = "fmi2SetRealInputDerivatives";
-        self.require(&[Phase::Instantiated, Phase::InitializationMode, Phase::StepMode], api)?;
+        self.require(
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepMode,
+            ],
+            api,
+        )?;
         for ((&r, &o), &x) in vr.iter().zip(order).zip(values) {
             let v = self.var(r)?;
-            let slot = self.input_slot[r as usize].ok_or_else(|| format!("{api}: '{}' is not an input", v.name))?;
+            let slot = self.input_slot[r as usize]
+                .ok_or_else(|| format!("{api}: '{}' is not an input", v.name))?;
             if !(1..=2).contains(&o) {
-                return Err(format!("{api}: order {o} for '{}' is not supported (1 or 2)", v.name));
+                return Err(format!(
+                    "{api}: order {o} for '{}' is not supported (1 or 2)",
+                    v.name
+                ));
             }
             if !x.is_finite() {
-                return Err(format!("{api}: derivative of '{}' must be finite, got {x}", v.name));
+                return Err(format!(
+                    "{api}: derivative of '{}' must be finite, got {x}",
+                    v.name
+                ));
             }
             let t = self.core.time;
             let u = &mut self.core.inputs[slot];
             // Re-base the polynomial at the current time, keeping its value and other order.
             let (value, d1) = (u.at(t), u.rate(t));
-            *u = InputSignal { value, t_ref: t, der: [d1, u.der[1]] };
+            *u = InputSignal {
+                value,
+                t_ref: t,
+                der: [d1, u.der[1]],
+            };
             u.der[(o - 1) as usize] = x;
         }
         Ok(())
@@ -325,7 +440,10 @@ impl<M: Model> FmuInstance for Instance<M> {
                 return Err(format!("{api}: '{}' is not a Real output", v.name));
             }
             if o != 1 {
-                return Err(format!("{api}: order {o} for '{}' exceeds maxOutputDerivativeOrder = 1", v.name));
+                return Err(format!(
+                    "{api}: order {o} for '{}' exceeds maxOutputDerivativeOrder = 1",
+                    v.name
+                ));
             }
             out[i] = self
                 .output_model()?
@@ -342,18 +460,25 @@ impl<M: Model> FmuInstance for Instance<M> {
             return Err(format!("fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step >= 0"));
         }
         if (t - c.time).abs() > 1e-9 * c.time.abs().max(1.0) {
-            return Err(format!("fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU time {}", c.time));
+            return Err(format!(
+                "fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU time {}",
+                c.time
+            ));
         }
         if let Some(stop) = c.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(format!("fmi2DoStep: step to {} passes the stopTime {stop}", t + h));
+                return Err(format!(
+                    "fmi2DoStep: step to {} passes the stopTime {stop}",
+                    t + h
+                ));
             }
         }
         if h == 0.0 {
             return Ok(());
         }
         let m = c.model.as_mut().expect("model exists in step mode");
-        m.do_step(&c.inputs, t, h).map_err(|e| format!("fmi2DoStep at t = {t}: {e}"))?;
+        m.do_step(&c.inputs, t, h)
+            .map_err(|e| format!("fmi2DoStep at t = {t}: {e}"))?;
         c.time = t + h;
         Ok(())
     }
@@ -367,12 +492,14 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> CallResult {
-        let core: Core<M> = postcard::from_bytes(bytes).map_err(|e| format!("FMU state is corrupt: {e}"))?;
+        let core: Core<M> =
+            postcard::from_bytes(bytes).map_err(|e| format!("FMU state is corrupt: {e}"))?;
         if core.values.len() != M::variables().len() {
             return Err("FMU state does not belong to this model".into());
         }
         self.core = core;
-        self.logger.log(fmi2OK, Category::Events, "FMU state restored");
+        self.logger
+            .log(fmi2OK, Category::Events, "FMU state restored");
         Ok(())
     }
 }

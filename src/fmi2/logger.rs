@@ -4,9 +4,15 @@ use std::ffi::CString;
 
 /// Log categories declared in every modelDescription.
 pub const CATEGORIES: [(&str, &str); 4] = [
-    ("logEvents", "contact changes, stiffness switches, state-machine transitions"),
+    (
+        "logEvents",
+        "contact changes, stiffness switches, state-machine transitions",
+    ),
     ("logStatusWarning", "messages returned with fmi2Warning"),
-    ("logStatusError", "messages returned with fmi2Error or fmi2Fatal"),
+    (
+        "logStatusError",
+        "messages returned with fmi2Error or fmi2Fatal",
+    ),
     ("logAll", "every FMI call"),
 ];
 
@@ -44,7 +50,10 @@ impl Logger {
             return Ok(());
         }
         for c in categories {
-            let i = CATEGORIES.iter().position(|(n, _)| n == c).ok_or_else(|| format!("unknown log category '{c}'"))?;
+            let i = CATEGORIES
+                .iter()
+                .position(|(n, _)| n == c)
+                .ok_or_else(|| format!("unknown log category '{c}'"))?;
             self.enabled[i] = on;
         }
         Ok(())
@@ -61,7 +70,9 @@ impl Logger {
         if !(forced || self.enabled(cat)) {
             return;
         }
-        let Some(f) = self.callbacks.logger else { return };
+        let Some(f) = self.callbacks.logger else {
+            return;
+        };
         let cat_name = CString::new(CATEGORIES[cat as usize].0).unwrap_or_default();
         let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
         // SAFETY: `f` is the master's logger; every pointer passed is a valid NUL-terminated

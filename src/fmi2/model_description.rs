@@ -40,7 +40,11 @@ pub fn model_description<M: Model>() -> String {
     attr(&mut s, "modelName", M::NAME);
     attr(&mut s, "guid", M::GUID);
     attr(&mut s, "description", M::DESCRIPTION);
-    attr(&mut s, "generationTool", concat!("gearfmu ", env!("CARGO_PKG_VERSION")));
+    attr(
+        &mut s,
+        "generationTool",
+        concat!("gearfmu ", env!("CARGO_PKG_VERSION")),
+    );
     attr(&mut s, "variableNamingConvention", "structured");
     attr(&mut s, "numberOfEventIndicators", "0");
     s.push_str(">\n  <CoSimulation");
@@ -60,7 +64,10 @@ pub fn model_description<M: Model>() -> String {
         attr(&mut s, k, v);
     }
     s.push_str("/>\n  <UnitDefinitions>\n");
-    for (name, [kg, m, sec, rad]) in UNITS.iter().filter(|(u, _)| vars.iter().any(|v| v.unit == *u)) {
+    for (name, [kg, m, sec, rad]) in UNITS
+        .iter()
+        .filter(|(u, _)| vars.iter().any(|v| v.unit == *u))
+    {
         let _ = write!(s, "    <Unit name=\"{}\"><BaseUnit", escape(*name));
         for (k, e) in [("kg", kg), ("m", m), ("s", sec), ("rad", rad)] {
             if *e != 0 {
@@ -73,9 +80,18 @@ pub fn model_description<M: Model>() -> String {
     if !M::enumerations().is_empty() {
         s.push_str("  <TypeDefinitions>\n");
         for e in M::enumerations() {
-            let _ = writeln!(s, "    <SimpleType name=\"{}\">\n      <Enumeration>", escape(e.name));
+            let _ = writeln!(
+                s,
+                "    <SimpleType name=\"{}\">\n      <Enumeration>",
+                escape(e.name)
+            );
             for (n, v, d) in e.items {
-                let _ = writeln!(s, "        <Item name=\"{}\" value=\"{v}\" description=\"{}\"/>", escape(*n), escape(*d));
+                let _ = writeln!(
+                    s,
+                    "        <Item name=\"{}\" value=\"{v}\" description=\"{}\"/>",
+                    escape(*n),
+                    escape(*d)
+                );
             }
             s.push_str("      </Enumeration>\n    </SimpleType>\n");
         }
@@ -83,7 +99,11 @@ pub fn model_description<M: Model>() -> String {
     }
     s.push_str("  <LogCategories>\n");
     for (n, d) in CATEGORIES {
-        let _ = writeln!(s, "    <Category name=\"{n}\" description=\"{}\"/>", escape(d));
+        let _ = writeln!(
+            s,
+            "    <Category name=\"{n}\" description=\"{}\"/>",
+            escape(d)
+        );
     }
     s.push_str("  </LogCategories>\n");
     s.push_str("  <DefaultExperiment startTime=\"0.0\" stopTime=\"0.1\" stepSize=\"0.0001\"/>\n");
@@ -126,17 +146,30 @@ pub fn model_description<M: Model>() -> String {
     }
     s.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
     let index = |vr: u32| vars.iter().position(|v| v.vr == vr).unwrap() + 1;
-    for (i, v) in vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
+    for (i, v) in vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+    {
         let deps: Vec<String> = v.depends_on.iter().map(|&d| index(d).to_string()).collect();
         let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
-        let _ = write!(s, "      <Unknown index=\"{}\" dependencies=\"{}\"", i + 1, deps.join(" "));
+        let _ = write!(
+            s,
+            "      <Unknown index=\"{}\" dependencies=\"{}\"",
+            i + 1,
+            deps.join(" ")
+        );
         if !kinds.is_empty() {
             let _ = write!(s, " dependenciesKind=\"{}\"", kinds.join(" "));
         }
         s.push_str("/>\n");
     }
     s.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for (i, _) in vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
+    for (i, _) in vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+    {
         let _ = writeln!(s, "      <Unknown index=\"{}\"/>", i + 1);
     }
     s.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");

@@ -2,13 +2,15 @@
 //!
 //! * Method: DOPRI5 (Dormand & Prince 1980), FSAL, embedded 4th-order error estimate,
 //!   4th-order continuous extension (Hairer, Nørsett & Wanner, *Solving ODEs I*, `contd5`).
-//! * Error control: `err = rms_i(e_i / (atol_i + rtol*max(|y_i|, |y_new_i|)))`, step accepted
+//! * Error control: `err = rms_i(e_i / (atol_i + rtol_i*max(|y_i|, |y_new_i|)))`, step accepted
 //!   for `err <= 1`, new step `h*min(5, max(0.2, 0.9*err^(-1/5)))`.
-//! * Events: the system holds a discrete *mode* fixed during a step and supplies indicator
-//!   functions; a sign change over an accepted step is located on the dense output by
-//!   Illinois regula falsi to a bracket of `1e-12*(|t| + h)`, the step is cut at the right
-//!   end of the bracket and the system picks the new mode there. No step integrates across a
-//!   kink.
+//! * Events: the system holds a discrete *mode* fixed during a step and supplies oriented
+//!   indicator functions (the mode is valid while all are `>= 0`). When one is negative at
+//!   the end of an accepted step, the first instant it turns negative is located on the dense
+//!   output by Illinois regula falsi to a bracket of `1e-12*(|t| + h)`, the step is cut at the
+//!   right end of the bracket (where the indicator is `< 0`) and the system picks the mode
+//!   valid there. Simultaneous events are resolved by that one classification. No step
+//!   integrates across a kink.
 //! * Internal steps do not depend on where the caller asks for output: [`Integrator::advance`]
 //!   with `clip = false` runs past the requested time and answers from the dense output.
 use nalgebra::SVector;
@@ -23,11 +25,25 @@ pub trait System<const N: usize> {
     type Mode: Copy + PartialEq;
     /// The right-hand side.
     fn rhs(&self, mode: &Self::Mode, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
-    /// Writes the event indicators of `mode` into `out`; returns how many.
-    fn indicators(&self, mode: &Self::Mode, t: f64, y: &SVector<f64, N>, out: &mut [f64; MAX_INDICATORS]) -> usize;
-    /// Called where indicator `fired` changed sign (its value at `t` has the new sign).
-    /// Returns the mode that holds after the event; may change `y` (jumps).
-    fn on_event(&self, mode: &Self::Mode, fired: usize, t: f64, y: &mut SVector<f64, N>) -> Self::Mode;
+    /// Writes the event indicators of `mode` into `out`; returns how many. Indicators are
+    /// oriented: `mode` is valid while all of them are `>= 0`, and an event is the first
+    /// instant one of them becomes negative.
+    fn indicators(
+        &self,
+        mode: &Self::Mode,
+        t: f64,
+        y: &SVector<f64, N>,
+        out: &mut [f64; MAX_INDICATORS],
+    ) -> usize;
+    /// Called just after indicator `fired` became negative (it is `< 0` at `t`). Returns the
+    /// mode valid at `(t, y)` (all its indicators `>= 0`); may change `y` (jumps).
+    fn on_event(
+        &self,
+        mode: &Self::Mode,
+        fired: usize,
+        t: f64,
+        y: &mut SVector<f64, N>,
+    ) -> Self::Mode;
 }
 
 /// Counters, for diagnostics and benchmarks.
@@ -50,10 +66,17 @@ pub enum IntegrationError {
 impl std::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            IntegrationError::StepSizeTooSmall { t, h } => write!(f, "step size {h:e} s too small at t = {t} s"),
-            IntegrationError::NonFinite { t } => write!(f, "state became NaN or infinite at t = {t} s"),
+            IntegrationError::StepSizeTooSmall { t, h } => {
+                write!(f, "step size {h:e} s too small at t = {t} s")
+            }
+            IntegrationError::NonFinite { t } => {
+                write!(f, "state became NaN or infinite at t = {t} s")
+            }
             IntegrationError::TooManyEvents { t } => {
-                write!(f, "more than 1000 events at one instant near t = {t} s (chattering)")
+                write!(
+                    f,
+                    "more than 1000 events at one instant near t = {t} s (chattering)"
+                )
             }
         }
     }
@@ -77,6 +100,14 @@ impl<const N: usize, M> Dense<N, M> {
     }
 }
 
+/// Result of one trial step.
+struct Step<const N: usize, M> {
+    y_new: SVector<f64, N>,
+    f_new: SVector<f64, N>,
+    err: f64,
+    dense: Dense<N, M>,
+}
+
 /// Integrator state: everything needed to continue bit-identically.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Integrator<const N: usize, M> {
@@ -89,7 +120,8 @@ pub struct Integrator<const N: usize, M> {
     f: SVector<f64, N>,
     /// Next trial step \[s\]; 0 until the first step chooses one.
     h: f64,
-    pub rtol: f64,
+    /// Relative tolerance per state (0 for states controlled by `atol` alone).
+    pub rtol: SVector<f64, N>,
     pub atol: SVector<f64, N>,
     pub max_step: f64,
     dense: Option<Dense<N, M>>,
@@ -145,13 +177,28 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         t: f64,
         y: SVector<f64, N>,
         mode: M,
-        rtol: f64,
+        rtol: SVector<f64, N>,
         atol: SVector<f64, N>,
         max_step: f64,
     ) -> Self {
         let f = sys.rhs(&mode, t, &y);
-        let stats = Stats { rhs_evals: 1, ..Stats::default() };
-        Integrator { t, y, mode, f, h: 0.0, rtol, atol, max_step, dense: None, stats, events_here: 0 }
+        let stats = Stats {
+            rhs_evals: 1,
+            ..Stats::default()
+        };
+        Integrator {
+            t,
+            y,
+            mode,
+            f,
+            h: 0.0,
+            rtol,
+            atol,
+            max_step,
+            dense: None,
+            stats,
+            events_here: 0,
+        }
     }
 
     /// Re-evaluates `f` at the current point, after the system's inputs changed.
@@ -186,7 +233,7 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
     }
 
     fn scale(&self, a: &SVector<f64, N>, b: &SVector<f64, N>) -> SVector<f64, N> {
-        SVector::from_fn(|i, _| self.atol[i] + self.rtol * a[i].abs().max(b[i].abs()))
+        SVector::from_fn(|i, _| self.atol[i] + self.rtol[i] * a[i].abs().max(b[i].abs()))
     }
 
     fn initial_step<S: System<N, Mode = M>>(&mut self, sys: &S, span: f64) -> f64 {
@@ -194,20 +241,33 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         let sc = self.scale(&self.y, &self.y);
         let d0 = (self.y.component_div(&sc)).norm() / (N as f64).sqrt();
         let d1 = (self.f.component_div(&sc)).norm() / (N as f64).sqrt();
-        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         h0 = h0.min(self.max_step).min(span.abs().max(1e-12));
         let y1 = self.y + self.f * h0;
         let f1 = sys.rhs(&self.mode, self.t + h0, &y1);
         self.stats.rhs_evals += 1;
         let d2 = ((f1 - self.f).component_div(&sc)).norm() / (N as f64).sqrt() / h0;
-        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
         (100.0 * h0).min(h1).min(self.max_step)
     }
 
     /// Integrates until the current point reaches `t_end`. With `clip` the last step ends
     /// exactly at `t_end`; without it the last step may run past `t_end` (read the state
     /// there with [`Integrator::state_at`]).
-    pub fn advance<S: System<N, Mode = M>>(&mut self, sys: &S, t_end: f64, clip: bool) -> Result<(), IntegrationError> {
+    pub fn advance<S: System<N, Mode = M>>(
+        &mut self,
+        sys: &S,
+        t_end: f64,
+        clip: bool,
+    ) -> Result<(), IntegrationError> {
         if let Some(d) = &self.dense {
             if !clip && t_end <= self.t && t_end >= d.t0 {
                 return Ok(());
@@ -229,18 +289,9 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             }
             let (t, y, f1) = (self.t, self.y, self.f);
             let mode = self.mode;
-            let k2 = sys.rhs(&mode, t + C2 * h, &(y + f1 * (A21 * h)));
-            let k3 = sys.rhs(&mode, t + C3 * h, &(y + (f1 * A31 + k2 * A32) * h));
-            let k4 = sys.rhs(&mode, t + C4 * h, &(y + (f1 * A41 + k2 * A42 + k3 * A43) * h));
-            let k5 = sys.rhs(&mode, t + C5 * h, &(y + (f1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h));
-            let k6 = sys.rhs(&mode, t + h, &(y + (f1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h));
             let t_new = if clipped { t_end } else { t + h };
-            let y_new = y + (f1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
-            let k7 = sys.rhs(&mode, t_new, &y_new);
-            self.stats.rhs_evals += 6;
-            let err_v = (f1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
-            let sc = self.scale(&y, &y_new);
-            let err = (err_v.component_div(&sc)).norm() / (N as f64).sqrt();
+            let st = self.step(sys, t, &y, &f1, h, t_new);
+            let (y_new, k7, err) = (st.y_new, st.f_new, st.err);
             if !err.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
                 if h < 1e-14 * t.abs().max(1.0) {
                     return Err(IntegrationError::NonFinite { t });
@@ -258,33 +309,22 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
                 }
                 continue;
             }
-            // Accepted: build the dense output.
-            let ydiff = y_new - y;
-            let bspl = f1 * h - ydiff;
-            let dense = Dense {
-                t0: t,
-                h,
-                r: [
-                    y,
-                    ydiff,
-                    bspl,
-                    ydiff - k7 * h - bspl,
-                    (f1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
-                ],
-                mode,
+            let dense = st.dense;
+            let fac = if err > 0.0 {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            } else {
+                5.0
             };
-            let fac = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) } else { 5.0 };
             let h_next = h * fac;
             self.h = if clipped { h_next.max(self.h) } else { h_next };
             self.stats.steps += 1;
 
             n_ind = n_ind.min(sys.indicators(&mode, t_new, &y_new, &mut ind1));
-            // Earliest sign change.
+            // Earliest instant an indicator turns negative.
             let mut first: Option<(usize, f64, f64)> = None;
             for i in 0..n_ind {
-                let (a, b) = (ind0[i], ind1[i]);
-                if (a > 0.0 && b <= 0.0) || (a < 0.0 && b >= 0.0) {
-                    let (lo, hi) = self.locate(sys, &dense, i, t, a, t_new, b);
+                if ind1[i] < 0.0 && ind0[i] >= 0.0 {
+                    let (lo, hi) = self.locate(sys, &dense, i, t, ind0[i], t_new, ind1[i]);
                     if first.is_none_or(|f| hi < f.2) {
                         first = Some((i, lo, hi));
                     }
@@ -300,7 +340,14 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
                     self.events_here = 0;
                 }
                 Some((i, _lo, hi)) => {
-                    let mut y_hi = if hi >= t_new { y_new } else { dense.eval(hi) };
+                    // Redo the step to the event point: a full RK step is more accurate there
+                    // than the 4th-order dense output, and it is shorter than an accepted one.
+                    let (mut y_hi, dense) = if hi >= t_new {
+                        (y_new, dense)
+                    } else {
+                        let redo = self.step(sys, t, &y, &f1, hi - t, hi);
+                        (redo.y_new, redo.dense)
+                    };
                     let new_mode = sys.on_event(&mode, i, hi, &mut y_hi);
                     self.stats.events += 1;
                     self.events_here += 1;
@@ -327,7 +374,66 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         Ok(())
     }
 
-    /// Illinois regula falsi on indicator `i` along the dense output.
+    /// One DOPRI5 step of size `h` from `(t, y)` with `f1 = f(t, y)`, ending at `t_new`
+    /// (`t + h`, or exactly the target when clipped).
+    fn step<S: System<N, Mode = M>>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        y: &SVector<f64, N>,
+        f1: &SVector<f64, N>,
+        h: f64,
+        t_new: f64,
+    ) -> Step<N, M> {
+        let (y, f1) = (*y, *f1);
+        let mode = self.mode;
+        let k2 = sys.rhs(&mode, t + C2 * h, &(y + f1 * (A21 * h)));
+        let k3 = sys.rhs(&mode, t + C3 * h, &(y + (f1 * A31 + k2 * A32) * h));
+        let k4 = sys.rhs(
+            &mode,
+            t + C4 * h,
+            &(y + (f1 * A41 + k2 * A42 + k3 * A43) * h),
+        );
+        let k5 = sys.rhs(
+            &mode,
+            t + C5 * h,
+            &(y + (f1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
+        );
+        let k6 = sys.rhs(
+            &mode,
+            t + h,
+            &(y + (f1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
+        );
+        let y_new = y + (f1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+        let k7 = sys.rhs(&mode, t_new, &y_new);
+        self.stats.rhs_evals += 6;
+        let err_v = (f1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+        let sc = self.scale(&y, &y_new);
+        let err = (err_v.component_div(&sc)).norm() / (N as f64).sqrt();
+        let ydiff = y_new - y;
+        let bspl = f1 * h - ydiff;
+        let dense = Dense {
+            t0: t,
+            h,
+            r: [
+                y,
+                ydiff,
+                bspl,
+                ydiff - k7 * h - bspl,
+                (f1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
+            ],
+            mode,
+        };
+        Step {
+            y_new,
+            f_new: k7,
+            err,
+            dense,
+        }
+    }
+
+    /// Illinois regula falsi on indicator `i` along the dense output, for the boundary
+    /// between `>= 0` (at `ta`) and `< 0` (at `tb`). Returns the final bracket.
     #[allow(clippy::too_many_arguments)]
     fn locate<S: System<N, Mode = M>>(
         &mut self,
@@ -343,19 +449,20 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         let mut buf = [0.0; MAX_INDICATORS];
         let mut side = 0i8;
         for _ in 0..200 {
-            if tb - ta <= tol {
+            let w = tb - ta;
+            if w <= tol {
                 break;
             }
-            let mut tm = (ta * fb - tb * fa) / (fb - fa);
-            if !(tm > ta && tm < tb) {
-                tm = 0.5 * (ta + tb);
-            }
-            // Keep the bracket shrinking from both sides.
-            let w = tb - ta;
-            tm = tm.clamp(ta + 0.01 * tol.min(w), tb - 0.01 * tol.min(w));
+            let mut tm = if fa - fb > 0.0 {
+                ta + w * fa / (fa - fb)
+            } else {
+                0.5 * (ta + tb)
+            };
+            // Stay strictly inside so the bracket always shrinks.
+            tm = tm.clamp(ta + 0.25 * tol.min(w), tb - 0.25 * tol.min(w));
             sys.indicators(&d.mode, tm, &d.eval(tm), &mut buf);
             let fm = buf[i];
-            if (fm > 0.0) == (fa > 0.0) && fm != 0.0 {
+            if fm >= 0.0 {
                 ta = tm;
                 fa = fm;
                 if side == -1 {

@@ -21,13 +21,19 @@ impl System<2> for Ball {
     fn rhs(&self, _: &u32, _t: f64, y: &Vector2<f64>) -> Vector2<f64> {
         Vector2::new(y[1], -9.81)
     }
-    fn indicators(&self, _: &u32, _: f64, y: &Vector2<f64>, out: &mut [f64; MAX_INDICATORS]) -> usize {
+    fn indicators(
+        &self,
+        _: &u32,
+        _: f64,
+        y: &Vector2<f64>,
+        out: &mut [f64; MAX_INDICATORS],
+    ) -> usize {
         out[0] = y[0];
         1
     }
     fn on_event(&self, m: &u32, _: usize, _: f64, y: &mut Vector2<f64>) -> u32 {
         y[1] = y[1].abs();
-        y[0] = y[0].abs();
+        y[0] = y[0].abs(); // the event point is just below the floor
         m + 1
     }
 }
@@ -40,7 +46,15 @@ fn atol2(a: f64) -> Vector2<f64> {
 fn oscillator_matches_closed_form() {
     let w = 2.0 * std::f64::consts::PI * 50.0;
     let sys = Osc(w);
-    let mut it = Integrator::new(&sys, 0.0, Vector2::new(1.0, 0.0), (), 1e-10, atol2(1e-12), 1.0);
+    let mut it = Integrator::new(
+        &sys,
+        0.0,
+        Vector2::new(1.0, 0.0),
+        (),
+        atol2(1e-10),
+        atol2(1e-12),
+        1.0,
+    );
     let mut worst: f64 = 0.0;
     for i in 1..=200 {
         let t = i as f64 * 1e-3;
@@ -55,7 +69,15 @@ fn oscillator_matches_closed_form() {
 fn free_running_output_does_not_change_internal_steps() {
     let sys = Osc(300.0);
     let run = |dt: f64| {
-        let mut it = Integrator::new(&sys, 0.0, Vector2::new(1.0, 0.0), (), 1e-8, atol2(1e-10), 1.0);
+        let mut it = Integrator::new(
+            &sys,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            (),
+            atol2(1e-8),
+            atol2(1e-10),
+            1.0,
+        );
         let n = (0.1 / dt).round() as usize;
         for i in 1..=n {
             it.advance(&sys, i as f64 * dt, false).unwrap();
@@ -75,7 +97,15 @@ fn bounce_times_are_located_to_1e12() {
     let sys = Ball;
     let g = 9.81f64;
     let t1 = (2.0 / g).sqrt();
-    let mut it = Integrator::new(&sys, 0.0, Vector2::new(1.0, 0.0), 0u32, 1e-10, atol2(1e-12), 0.05);
+    let mut it = Integrator::new(
+        &sys,
+        0.0,
+        Vector2::new(1.0, 0.0),
+        0u32,
+        atol2(1e-10),
+        atol2(1e-12),
+        0.05,
+    );
     it.advance(&sys, 10.0, true).unwrap();
     let n = it.mode;
     let expect = ((10.0 - t1) / (2.0 * t1)).floor() as u32 + 1;
@@ -92,7 +122,15 @@ fn bounce_times_are_located_to_1e12() {
 #[test]
 fn rollback_restores_mode_and_state_inside_last_step() {
     let sys = Ball;
-    let mut it = Integrator::new(&sys, 0.0, Vector2::new(1.0, 0.0), 0u32, 1e-10, atol2(1e-12), 0.05);
+    let mut it = Integrator::new(
+        &sys,
+        0.0,
+        Vector2::new(1.0, 0.0),
+        0u32,
+        atol2(1e-10),
+        atol2(1e-12),
+        0.05,
+    );
     it.advance(&sys, 0.3, false).unwrap();
     let t_mid = 0.3;
     let (y, m) = it.state_at(t_mid);

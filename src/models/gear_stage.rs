@@ -120,8 +120,16 @@ static ENUMS: [Enumeration; 2] = [
         items: &[
             ("constant", 1, "constant mesh.k_mean"),
             ("fourier", 2, "Fourier series in the mesh phase"),
-            ("rectangular", 3, "single/double tooth contact from mesh.contactRatio"),
-            ("trapezoidal", 4, "rectangular with linear ramps of mesh.rampFraction"),
+            (
+                "rectangular",
+                3,
+                "single/double tooth contact from mesh.contactRatio",
+            ),
+            (
+                "trapezoidal",
+                4,
+                "rectangular with linear ramps of mesh.rampFraction",
+            ),
         ],
     },
     Enumeration {
@@ -137,8 +145,16 @@ fn build_table() -> Vec<Variable> {
     use Kind::*;
     let mut t = TableBuilder::default();
     let u = [
-        t.input("flange_a.tau", "N.m", "torque the outside applies to the pinion"),
-        t.input("flange_b.tau", "N.m", "torque the outside applies to the wheel"),
+        t.input(
+            "flange_a.tau",
+            "N.m",
+            "torque the outside applies to the pinion",
+        ),
+        t.input(
+            "flange_b.tau",
+            "N.m",
+            "torque the outside applies to the wheel",
+        ),
     ];
     t.output("flange_a.phi", Real, "rad", "pinion angle", &[]);
     t.output("flange_b.phi", Real, "rad", "wheel angle", &[]);
@@ -146,59 +162,215 @@ fn build_table() -> Vec<Variable> {
     t.output("flange_b.w", Real, "rad/s", "wheel speed", &[]);
     t.output("flange_a.a", Real, "rad/s2", "pinion acceleration", &u);
     t.output("flange_b.a", Real, "rad/s2", "wheel acceleration", &u);
-    t.output("mesh.delta", Real, "m", "mesh deflection rb_a*phi_a - rb_b*phi_b", &[]);
+    t.output(
+        "mesh.delta",
+        Real,
+        "m",
+        "mesh deflection rb_a*phi_a - rb_b*phi_b",
+        &[],
+    );
     t.output("mesh.te", Real, "m", "static transmission error e", &[]);
-    t.output("mesh.force", Real, "N", "mesh force on the line of action", &[]);
+    t.output(
+        "mesh.force",
+        Real,
+        "N",
+        "mesh force on the line of action",
+        &[],
+    );
     t.output("mesh.k", Real, "N/m", "current mesh stiffness", &[]);
-    t.output("energy.stored", Real, "J", "kinetic + mesh spring energy", &[]);
-    t.output("energy.dissipated", Real, "J", "energy dissipated by mesh damping", &[]);
+    t.output(
+        "energy.stored",
+        Real,
+        "J",
+        "kinetic + mesh spring energy",
+        &[],
+    );
+    t.output(
+        "energy.dissipated",
+        Real,
+        "J",
+        "energy dissipated by mesh damping",
+        &[],
+    );
     t.output("energy.input", Real, "J", "work of the flange torques", &[]);
-    t.output("energy.excitation", Real, "J", "work of transmission error and stiffness variation", &[]);
-    t.output("mesh.contact", Integer, "", "1 drive flank, 0 gap, -1 back flank", &[]);
+    t.output(
+        "energy.excitation",
+        Real,
+        "J",
+        "work of transmission error and stiffness variation",
+        &[],
+    );
+    t.output(
+        "mesh.contact",
+        Integer,
+        "",
+        "1 drive flank, 0 gap, -1 back flank",
+        &[],
+    );
     t.output("mesh.impacts", Integer, "", "count of contact onsets", &[]);
-    t.output("solver.steps", Integer, "", "accepted internal solver steps", &[]);
-    t.output("solver.rhsEvaluations", Integer, "", "right-hand-side evaluations", &[]);
+    t.output(
+        "solver.steps",
+        Integer,
+        "",
+        "accepted internal solver steps",
+        &[],
+    );
+    t.output(
+        "solver.rhsEvaluations",
+        Integer,
+        "",
+        "right-hand-side evaluations",
+        &[],
+    );
     t.parameter("J_a", Real, defaults::J_A, "kg.m2", "pinion inertia");
     t.parameter("J_b", Real, defaults::J_B, "kg.m2", "wheel inertia");
     t.parameter("rb_a", Real, defaults::RB_A, "m", "pinion base radius");
     t.parameter("rb_b", Real, defaults::RB_B, "m", "wheel base radius");
     t.parameter("z_a", Integer, 14.0, "", "pinion teeth");
     t.parameter("z_b", Integer, 85.0, "", "wheel teeth");
-    t.parameter("backlash", Real, defaults::BACKLASH, "m", "total backlash on the line of action (half gap b = backlash/2)");
-    t.parameter("mesh.d", Real, defaults::D, "N.s/m", "mesh damping in contact");
-    t.parameter("mesh.d_gap", Real, 0.0, "N.s/m", "damping in the backlash gap (oil film)");
-    t.parameter("mesh.noPulling", Boolean, 1.0, "", "contact force never pulls the teeth together (Modelica ElastoBacklash)");
-    t.parameter("excitation", Enumeration("GearFMU.Excitation"), 1.0, "", "1 angle-driven, 2 time-driven (phi_a -> w_ref*t)");
-    t.parameter("w_ref", Real, defaults::W_REF, "rad/s", "reference pinion speed of the time-driven excitation");
+    t.parameter(
+        "backlash",
+        Real,
+        defaults::BACKLASH,
+        "m",
+        "total backlash on the line of action (half gap b = backlash/2)",
+    );
+    t.parameter(
+        "mesh.d",
+        Real,
+        defaults::D,
+        "N.s/m",
+        "mesh damping in contact",
+    );
+    t.parameter(
+        "mesh.d_gap",
+        Real,
+        0.0,
+        "N.s/m",
+        "damping in the backlash gap (oil film)",
+    );
+    t.parameter(
+        "mesh.noPulling",
+        Boolean,
+        1.0,
+        "",
+        "contact force never pulls the teeth together (Modelica ElastoBacklash)",
+    );
+    t.parameter(
+        "excitation",
+        Enumeration("GearFMU.Excitation"),
+        1.0,
+        "",
+        "1 angle-driven, 2 time-driven (phi_a -> w_ref*t)",
+    );
+    t.parameter(
+        "w_ref",
+        Real,
+        defaults::W_REF,
+        "rad/s",
+        "reference pinion speed of the time-driven excitation",
+    );
     t.parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0");
-    t.parameter("mesh.stiffnessModel", Enumeration("GearFMU.StiffnessModel"), 2.0, "", "1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal");
-    t.parameter("mesh.k_mean", Real, defaults::K_MEAN, "N/m", "mean mesh stiffness (models 1, 2)");
-    t.parameter("mesh.contactRatio", Real, defaults::EPS, "1", "contact ratio, 1 <= eps < 2 (models 3, 4)");
-    t.parameter("mesh.k_min", Real, defaults::K_MIN, "N/m", "single-pair stiffness (models 3, 4)");
-    t.parameter("mesh.k_max", Real, defaults::K_MAX, "N/m", "two-pair stiffness (models 3, 4)");
-    t.parameter("mesh.rampFraction", Real, 0.1, "1", "ramp width as a fraction of a mesh cycle (model 4)");
+    t.parameter(
+        "mesh.stiffnessModel",
+        Enumeration("GearFMU.StiffnessModel"),
+        2.0,
+        "",
+        "1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal",
+    );
+    t.parameter(
+        "mesh.k_mean",
+        Real,
+        defaults::K_MEAN,
+        "N/m",
+        "mean mesh stiffness (models 1, 2)",
+    );
+    t.parameter(
+        "mesh.contactRatio",
+        Real,
+        defaults::EPS,
+        "1",
+        "contact ratio, 1 <= eps < 2 (models 3, 4)",
+    );
+    t.parameter(
+        "mesh.k_min",
+        Real,
+        defaults::K_MIN,
+        "N/m",
+        "single-pair stiffness (models 3, 4)",
+    );
+    t.parameter(
+        "mesh.k_max",
+        Real,
+        defaults::K_MAX,
+        "N/m",
+        "two-pair stiffness (models 3, 4)",
+    );
+    t.parameter(
+        "mesh.rampFraction",
+        Real,
+        0.1,
+        "1",
+        "ramp width as a fraction of a mesh cycle (model 4)",
+    );
     t.parameter("phi_a_start", Real, 0.0, "rad", "initial pinion angle");
     t.parameter("w_a_start", Real, 0.0, "rad/s", "initial pinion speed");
     t.parameter("delta_start", Real, 0.0, "m", "initial mesh deflection");
-    t.parameter("startInEquilibrium", Boolean, 0.0, "", "start at the static equilibrium deflection under the start torques");
+    t.parameter(
+        "startInEquilibrium",
+        Boolean,
+        0.0,
+        "",
+        "start at the static equilibrium deflection under the start torques",
+    );
     t.parameter("rtol", Real, 1e-8, "1", "solver relative tolerance");
     t.parameter("maxStep", Real, 1e-4, "s", "largest internal solver step");
     for j in 1..=N_HARMONICS {
         let k = if j == 1 { defaults::K_COS1 } else { 0.0 };
-        t.parameter(&format!("mesh.k_cos[{j}]"), Real, k, "N/m", &format!("cosine coefficient of harmonic {j}"));
+        t.parameter(
+            &format!("mesh.k_cos[{j}]"),
+            Real,
+            k,
+            "N/m",
+            &format!("cosine coefficient of harmonic {j}"),
+        );
     }
     for j in 1..=N_HARMONICS {
-        t.parameter(&format!("mesh.k_sin[{j}]"), Real, 0.0, "N/m", &format!("sine coefficient of harmonic {j}"));
+        t.parameter(
+            &format!("mesh.k_sin[{j}]"),
+            Real,
+            0.0,
+            "N/m",
+            &format!("sine coefficient of harmonic {j}"),
+        );
     }
     for j in 1..=N_TE {
         let a = if j == 1 { 1e-5 } else { 0.0 };
-        t.parameter(&format!("te.amplitude[{j}]"), Real, a, "m", &format!("transmission error amplitude {j}"));
+        t.parameter(
+            &format!("te.amplitude[{j}]"),
+            Real,
+            a,
+            "m",
+            &format!("transmission error amplitude {j}"),
+        );
     }
     for j in 1..=N_TE {
-        t.parameter(&format!("te.order[{j}]"), Real, 14.0 * j as f64, "1", &format!("order {j} per pinion revolution"));
+        t.parameter(
+            &format!("te.order[{j}]"),
+            Real,
+            14.0 * j as f64,
+            "1",
+            &format!("order {j} per pinion revolution"),
+        );
     }
     for j in 1..=N_TE {
-        t.parameter(&format!("te.phase[{j}]"), Real, 0.0, "rad", &format!("phase of transmission error {j}"));
+        t.parameter(
+            &format!("te.phase[{j}]"),
+            Real,
+            0.0,
+            "rad",
+            &format!("phase of transmission error {j}"),
+        );
     }
     debug_assert_eq!(t.rows.len() as u32, vr::COUNT);
     t.rows
@@ -212,19 +384,6 @@ pub struct Mode {
     /// Stiffness segment (piecewise models).
     pub seg: i64,
     pub impacts: u64,
-}
-
-/// Indicator layout of a mode.
-#[derive(Clone, Copy, PartialEq)]
-enum Ind {
-    /// `x - b` (gap / drive flank).
-    DriveEdge,
-    /// `x + b` (gap / back flank).
-    BackEdge,
-    /// `noPulling` switching function 0 or 1.
-    Regime(usize),
-    SegLower,
-    SegUpper,
 }
 
 /// Parameters and current inputs: the ODE system.
@@ -306,7 +465,23 @@ impl Mesh {
         let a_b = (tau_b + self.rb_b * f) / self.j_b;
         let dd_delta = self.rb_a * tau_a / self.j_a - self.rb_b * tau_b / self.j_b - f * self.inv_m;
         let w_b = (self.rb_a * y[W] - y[DDELTA]) / self.rb_b;
-        Eval { e, e_dot, x, x_dot, phase_dot: self.z_a * th_dot, k, dk, g, f, tau_a, tau_b, w_b, a_a, a_b, dd_delta }
+        Eval {
+            e,
+            e_dot,
+            x,
+            x_dot,
+            phase_dot: self.z_a * th_dot,
+            k,
+            dk,
+            g,
+            f,
+            tau_a,
+            tau_b,
+            w_b,
+            a_a,
+            a_b,
+            dd_delta,
+        }
     }
 
     fn derivatives(&self, y: &State, v: &Eval) -> State {
@@ -316,47 +491,66 @@ impl Mesh {
         State::from([y[W], v.a_a, y[DDELTA], v.dd_delta, p_in, p_diss, p_exc])
     }
 
-    fn layout(&self, mode: &Mode) -> ([Option<Ind>; 6], usize) {
-        let mut l = [None; 6];
-        let mut n = 0;
-        let mut push = |i: Ind| {
-            l[n] = Some(i);
-            n += 1;
-        };
-        match mode.contact {
-            Contact::Gap => {
-                push(Ind::DriveEdge);
-                push(Ind::BackEdge);
-            }
-            Contact::Drive => push(Ind::DriveEdge),
-            Contact::Back => push(Ind::BackEdge),
-            Contact::TwoFlank => {}
-        }
-        if self.damping.has_regimes(mode.contact) {
-            push(Ind::Regime(0));
-            push(Ind::Regime(1));
-        }
-        if self.stiffness.is_piecewise() {
-            push(Ind::SegLower);
-            push(Ind::SegUpper);
-        }
-        (l, n)
-    }
-
     fn regime_ind(&self, mode: &Mode, contact: Contact, t: f64, y: &State) -> [f64; 2] {
         let (x, x_dot, _, _) = self.x(t, y);
         let (k, _) = self.stiffness.eval(mode.seg, self.phase(t, y));
-        regime_indicators(contact, k * dead_zone(contact, x, self.b), self.damping.d * x_dot)
+        regime_indicators(
+            contact,
+            k * dead_zone(contact, x, self.b),
+            self.damping.d * x_dot,
+        )
     }
 
-    /// Mode consistent with the state (used at start).
-    fn classify(&self, t: f64, y: &State, impacts: u64) -> Mode {
+    /// The mode valid at `(t, y)`, keeping `prev`'s choices wherever they are still valid
+    /// (ties at a boundary stay with the previous mode). Every choice uses the same
+    /// expressions as [`System::indicators`], so the result satisfies all of them.
+    fn consistent_mode(&self, prev: Option<&Mode>, t: f64, y: &State) -> Mode {
         let (x, _, _, _) = self.x(t, y);
-        let contact = Contact::classify(x, self.b);
-        let seg = self.stiffness.segment_of(self.phase(t, y));
-        let mut m = Mode { contact, regime: Regime::Full, seg, impacts };
+        let phase = self.phase(t, y);
+        let (ed, eb) = (x - self.b, x + self.b);
+        let valid = |c: Contact| match c {
+            Contact::Drive => ed >= 0.0,
+            Contact::Back => eb <= 0.0,
+            Contact::Gap => ed <= 0.0 && eb >= 0.0,
+            Contact::TwoFlank => true,
+        };
+        let contact = match prev {
+            Some(p) if valid(p.contact) => p.contact,
+            _ => Contact::classify(x, self.b),
+        };
+        let mut seg = prev.map_or_else(|| self.stiffness.segment_of(phase), |p| p.seg);
+        if self.stiffness.is_piecewise() {
+            for _ in 0..64 {
+                let (lo, hi) = self.stiffness.segment_bounds(seg);
+                if phase > hi {
+                    seg += 1;
+                } else if phase < lo {
+                    seg -= 1;
+                } else {
+                    break;
+                }
+            }
+        }
+        let impacts = prev.map_or(0, |p| {
+            p.impacts + (p.contact == Contact::Gap && contact.touching()) as u64
+        });
+        let mut m = Mode {
+            contact,
+            regime: Regime::Full,
+            seg,
+            impacts,
+        };
         if self.damping.has_regimes(contact) {
-            m.regime = classify_regime(self.regime_ind(&m, contact, t, y));
+            let ind = self.regime_ind(&m, contact, t, y);
+            let still = |r: Regime| match r {
+                Regime::Full => ind[0] >= 0.0 && ind[1] >= 0.0,
+                Regime::Limited => ind[0] <= 0.0,
+                Regime::Clamped => ind[1] <= 0.0,
+            };
+            m.regime = match prev {
+                Some(p) if p.contact == contact && still(p.regime) => p.regime,
+                _ => classify_regime(ind),
+            };
         }
         m
     }
@@ -376,80 +570,57 @@ impl System<N> for Mesh {
         self.derivatives(y, &v)
     }
 
+    /// Oriented indicators (>= 0 while `mode` is valid):
+    /// gap `[b - x, x + b]`, drive flank `[x - b]`, back flank `[-(x + b)]`;
+    /// `noPulling` regimes Full `[fc - fd, fc + fd]`, Limited `[fd - fc]`, Clamped `[-(fc + fd)]`;
+    /// stiffness segment `[phase - lower, upper - phase]`.
     fn indicators(&self, mode: &Mode, t: f64, y: &State, out: &mut [f64; MAX_INDICATORS]) -> usize {
-        let (layout, n) = self.layout(mode);
         let (x, _, _, _) = self.x(t, y);
-        let mut reg: Option<[f64; 2]> = None;
-        let (lo, hi) = self.stiffness.segment_bounds(mode.seg);
-        for (i, ind) in layout.iter().take(n).enumerate() {
-            out[i] = match ind.unwrap() {
-                Ind::DriveEdge => x - self.b,
-                Ind::BackEdge => x + self.b,
-                Ind::Regime(j) => reg.get_or_insert_with(|| self.regime_ind(mode, mode.contact, t, y))[j],
-                Ind::SegLower => self.phase(t, y) - lo,
-                Ind::SegUpper => self.phase(t, y) - hi,
-            };
+        let mut n = 0;
+        let mut push = |v: f64| {
+            out[n] = v;
+            n += 1;
+        };
+        match mode.contact {
+            Contact::Gap => {
+                push(self.b - x);
+                push(x + self.b);
+            }
+            Contact::Drive => push(x - self.b),
+            Contact::Back => push(-(x + self.b)),
+            Contact::TwoFlank => {}
+        }
+        if self.damping.has_regimes(mode.contact) {
+            let r = self.regime_ind(mode, mode.contact, t, y);
+            match mode.regime {
+                Regime::Full => {
+                    push(r[0]);
+                    push(r[1]);
+                }
+                Regime::Limited => push(-r[0]),
+                Regime::Clamped => push(-r[1]),
+            }
+        }
+        if self.stiffness.is_piecewise() {
+            let (lo, hi) = self.stiffness.segment_bounds(mode.seg);
+            let phase = self.phase(t, y);
+            push(phase - lo);
+            push(hi - phase);
         }
         n
     }
 
-    fn on_event(&self, mode: &Mode, fired: usize, t: f64, y: &mut State) -> Mode {
-        let (layout, _) = self.layout(mode);
-        let fired = layout[fired].expect("fired indicator exists");
-        let mut m = *mode;
-        let (x, _, _, _) = self.x(t, y);
-        // Stiffness segment: step across the fired bound, then across any bound also passed.
-        let phase = self.phase(t, y);
-        let g_old = dead_zone(mode.contact, x, self.b);
-        let k_old = self.stiffness.eval(mode.seg, phase).0;
-        match fired {
-            Ind::SegUpper => m.seg += 1,
-            Ind::SegLower => m.seg -= 1,
-            _ => {}
-        }
-        if self.stiffness.is_piecewise() {
-            for _ in 0..4 {
-                let (lo, hi) = self.stiffness.segment_bounds(m.seg);
-                if phase >= hi {
-                    m.seg += 1;
-                } else if phase < lo {
-                    m.seg -= 1;
-                }
-            }
-        }
-        // Contact: the fired edge decides; otherwise only a clear change of side does.
-        m.contact = match (fired, mode.contact) {
-            (Ind::DriveEdge, Contact::Gap) => Contact::Drive,
-            (Ind::BackEdge, Contact::Gap) => Contact::Back,
-            (Ind::DriveEdge, Contact::Drive) | (Ind::BackEdge, Contact::Back) => Contact::Gap,
-            (_, c) => match (c, Contact::classify(x, self.b)) {
-                (Contact::Gap, n @ (Contact::Drive | Contact::Back)) => n,
-                (Contact::Drive, Contact::Gap | Contact::Back) if x < self.b => Contact::classify(x, self.b),
-                (Contact::Back, Contact::Gap | Contact::Drive) if x > -self.b => Contact::classify(x, self.b),
-                (c, _) => c,
-            },
-        };
-        if mode.contact == Contact::Gap && m.contact.touching() {
-            m.impacts += 1;
-        }
-        // Regime of the noPulling law.
-        m.regime = Regime::Full;
-        if self.damping.has_regimes(m.contact) {
-            let mut ind = self.regime_ind(&m, m.contact, t, y);
-            if let (Ind::Regime(j), true) = (fired, m.contact == mode.contact) {
-                let was_negative = match j {
-                    0 => mode.regime == Regime::Limited,
-                    _ => mode.regime == Regime::Clamped,
-                };
-                ind[j] = if was_negative { ind[j].abs().max(f64::MIN_POSITIVE) } else { -ind[j].abs().max(f64::MIN_POSITIVE) };
-            }
-            m.regime = classify_regime(ind);
-        }
-        // Spring energy jump at a stiffness discontinuity is work of the excitation.
+    fn on_event(&self, mode: &Mode, _fired: usize, t: f64, y: &mut State) -> Mode {
+        let m = self.consistent_mode(Some(mode), t, y);
         if m.seg != mode.seg {
-            let k_new = self.stiffness.eval(m.seg, phase).0;
-            let g_new = dead_zone(m.contact, x, self.b);
-            y[E_EXC] += 0.5 * (k_new * g_new * g_new - k_old * g_old * g_old);
+            // The spring energy jump at a stiffness discontinuity is work of the excitation.
+            let (x, _, _, _) = self.x(t, y);
+            let phase = self.phase(t, y);
+            let u = |md: &Mode| {
+                let g = dead_zone(md.contact, x, self.b);
+                0.5 * self.stiffness.eval(md.seg, phase).0 * g * g
+            };
+            y[E_EXC] += u(&m) - u(mode);
         }
         m
     }
@@ -479,7 +650,10 @@ fn positive(values: &[f64], v: u32) -> Result<f64, ModelError> {
     if x.is_finite() && x > 0.0 {
         Ok(x)
     } else {
-        Err(ModelError::var(name(v), format!("must be finite and > 0, got {x}")))
+        Err(ModelError::var(
+            name(v),
+            format!("must be finite and > 0, got {x}"),
+        ))
     }
 }
 
@@ -488,7 +662,10 @@ fn non_negative(values: &[f64], v: u32) -> Result<f64, ModelError> {
     if x.is_finite() && x >= 0.0 {
         Ok(x)
     } else {
-        Err(ModelError::var(name(v), format!("must be finite and >= 0, got {x}")))
+        Err(ModelError::var(
+            name(v),
+            format!("must be finite and >= 0, got {x}"),
+        ))
     }
 }
 
@@ -512,7 +689,9 @@ fn array<const K: usize>(values: &[f64], base: u32) -> Result<[f64; K], ModelErr
 fn build_stiffness(values: &[f64]) -> Result<Stiffness, ModelError> {
     let model = param(values, vr::STIFFNESS_MODEL);
     match model as i32 {
-        1 => Ok(Stiffness::Constant { k: positive(values, vr::K_MEAN)? }),
+        1 => Ok(Stiffness::Constant {
+            k: positive(values, vr::K_MEAN)?,
+        }),
         2 => {
             let k_mean = positive(values, vr::K_MEAN)?;
             let kc = array::<N_HARMONICS>(values, vr::K_COS)?;
@@ -529,7 +708,10 @@ fn build_stiffness(values: &[f64]) -> Result<Stiffness, ModelError> {
         3 | 4 => {
             let eps = finite(values, vr::CONTACT_RATIO)?;
             if !(1.0..2.0).contains(&eps) {
-                return Err(ModelError::var("mesh.contactRatio", format!("must be in [1, 2), got {eps}")));
+                return Err(ModelError::var(
+                    "mesh.contactRatio",
+                    format!("must be in [1, 2), got {eps}"),
+                ));
             }
             let k_min = positive(values, vr::K_MIN)?;
             let k_max = positive(values, vr::K_MAX)?;
@@ -546,7 +728,10 @@ fn build_stiffness(values: &[f64]) -> Result<Stiffness, ModelError> {
             }
             Ok(Stiffness::trapezoidal(eps, k_min, k_max, r))
         }
-        _ => Err(ModelError::var("mesh.stiffnessModel", format!("must be 1, 2, 3 or 4, got {model}"))),
+        _ => Err(ModelError::var(
+            "mesh.stiffnessModel",
+            format!("must be 1, 2, 3 or 4, got {model}"),
+        )),
     }
 }
 
@@ -598,7 +783,12 @@ impl Model for GearStage {
         &ENUMS
     }
 
-    fn initialize(values: &[f64], inputs: &[InputSignal], t0: f64, _tolerance: Option<f64>) -> Result<Self, ModelError> {
+    fn initialize(
+        values: &[f64],
+        inputs: &[InputSignal],
+        t0: f64,
+        _tolerance: Option<f64>,
+    ) -> Result<Self, ModelError> {
         let j_a = positive(values, vr::J_A)?;
         let j_b = positive(values, vr::J_B)?;
         let rb_a = positive(values, vr::RB_A)?;
@@ -613,7 +803,10 @@ impl Model for GearStage {
         };
         let exc = param(values, vr::EXCITATION);
         if exc != 1.0 && exc != 2.0 {
-            return Err(ModelError::var("excitation", format!("must be 1 (angle) or 2 (time), got {exc}")));
+            return Err(ModelError::var(
+                "excitation",
+                format!("must be 1 (angle) or 2 (time), got {exc}"),
+            ));
         }
         let w_ref = finite(values, vr::W_REF)?;
         let phase0 = finite(values, vr::PHASE0)?;
@@ -628,12 +821,18 @@ impl Model for GearStage {
         let delta_start = finite(values, vr::DELTA_START)?;
         let rtol = positive(values, vr::RTOL)?;
         if !(1e-14..=0.1).contains(&rtol) {
-            return Err(ModelError::var("rtol", format!("must be in [1e-14, 0.1], got {rtol}")));
+            return Err(ModelError::var(
+                "rtol",
+                format!("must be in [1e-14, 0.1], got {rtol}"),
+            ));
         }
         let max_step = positive(values, vr::MAX_STEP)?;
         for (i, u) in inputs.iter().enumerate() {
             if !u.value.is_finite() {
-                return Err(ModelError::var(name(i as u32), format!("input must be finite, got {}", u.value)));
+                return Err(ModelError::var(
+                    name(i as u32),
+                    format!("input must be finite, got {}", u.value),
+                ));
             }
         }
         let sys = Mesh {
@@ -657,22 +856,52 @@ impl Model for GearStage {
             // Equilibrium in the frame that the start torques accelerate as a whole:
             // delta'' = 0  <=>  k(phase0)*g(x) = F_s.
             let m_red = 1.0 / sys.inv_m;
-            let f_s = static_mesh_force(m_red, j_a, rb_a, sys.inputs[0].at(t0), j_b, rb_b, sys.inputs[1].at(t0));
+            let f_s = static_mesh_force(
+                m_red,
+                j_a,
+                rb_a,
+                sys.inputs[0].at(t0),
+                j_b,
+                rb_b,
+                sys.inputs[1].at(t0),
+            );
             let phase = sys.phase(t0, &y);
             let k0 = sys.stiffness.at(phase);
             let x_eq = f_s / k0 + b * f_s.signum() * (f_s != 0.0) as i32 as f64;
             let (th, _) = sys.theta(t0, &y);
             y[DELTA] = x_eq + sys.te.eval(th).0;
         }
-        let mode = sys.classify(t0, &y, 0);
-        // Absolute tolerances: rtol times a nominal value per state.
-        let l = (2.0 * b).max(sys.te.amplitude_sum()).max(1e-6);
+        let mode = sys.consistent_mode(None, t0, &y);
+        // Tolerances: angles, speeds and energies relative (rtol) with an absolute floor of
+        // rtol*nominal; the mesh deflection and its rate absolute only, rtol*L and rtol*L*w_n,
+        // since delta carries the backlash offset and its relative error would not bound the
+        // error of the spring deflection g. L = max(sum |te.amplitude|, F_s/k, 1 um).
+        let f_s0 = static_mesh_force(
+            1.0 / sys.inv_m,
+            j_a,
+            rb_a,
+            inputs[0].value,
+            j_b,
+            rb_b,
+            inputs[1].value,
+        );
+        let l = sys
+            .te
+            .amplitude_sum()
+            .max(f_s0.abs() / sys.k_ref())
+            .max(1e-6);
         let k_ref = sys.k_ref();
         let w_n = (k_ref * sys.inv_m).sqrt();
         let e_ref = (0.5 * k_ref * l * l).max(0.5 * (j_a + j_b * (rb_a / rb_b).powi(2)) * w0 * w0);
         let nominal = State::from([1.0, w0.abs().max(1.0), l, l * w_n, e_ref, e_ref, e_ref]);
-        let integ = Integrator::new(&sys, t0, y, mode, rtol, nominal * rtol, max_step);
-        let mut gs = GearStage { sys, integ, t: t0, out: Vec::new() };
+        let rel = State::from([rtol, rtol, 0.0, 0.0, rtol, rtol, rtol]);
+        let integ = Integrator::new(&sys, t0, y, mode, rel, nominal * rtol, max_step);
+        let mut gs = GearStage {
+            sys,
+            integ,
+            t: t0,
+            out: Vec::new(),
+        };
         gs.out = gs.outputs(inputs);
         Ok(gs)
     }
@@ -685,7 +914,9 @@ impl Model for GearStage {
             self.integ.rollback(&self.sys, self.t);
         }
         let target = t + h;
-        self.integ.advance(&self.sys, target, changed).map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
+        self.integ
+            .advance(&self.sys, target, changed)
+            .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
         self.t = target;
         self.out = self.outputs(inputs);
         Ok(())

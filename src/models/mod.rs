@@ -89,10 +89,16 @@ pub struct ModelError {
 
 impl ModelError {
     pub fn var(name: &str, message: impl Into<String>) -> Self {
-        ModelError { variable: Some(name.to_string()), message: message.into() }
+        ModelError {
+            variable: Some(name.to_string()),
+            message: message.into(),
+        }
     }
     pub fn msg(message: impl Into<String>) -> Self {
-        ModelError { variable: None, message: message.into() }
+        ModelError {
+            variable: None,
+            message: message.into(),
+        }
     }
 }
 
@@ -122,7 +128,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// Builds the model from the parameter values (`values[vr]`) and the inputs at `t0`,
     /// validating every parameter. `tolerance` is the master's, if it gave one.
-    fn initialize(values: &[f64], inputs: &[InputSignal], t0: f64, tolerance: Option<f64>) -> Result<Self, ModelError>;
+    fn initialize(
+        values: &[f64],
+        inputs: &[InputSignal],
+        t0: f64,
+        tolerance: Option<f64>,
+    ) -> Result<Self, ModelError>;
 
     /// Advances from `t` to `t + h` with the given inputs.
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError>;
@@ -141,7 +152,16 @@ pub struct TableBuilder {
 }
 
 impl TableBuilder {
-    fn push(&mut self, name: &str, kind: Kind, causality: Causality, variability: Variability, start: Option<f64>, unit: &'static str, description: &str) -> u32 {
+    fn push(
+        &mut self,
+        name: &str,
+        kind: Kind,
+        causality: Causality,
+        variability: Variability,
+        start: Option<f64>,
+        unit: &'static str,
+        description: &str,
+    ) -> u32 {
         let vr = self.rows.len() as u32;
         self.rows.push(Variable {
             name: name.to_string(),
@@ -158,17 +178,59 @@ impl TableBuilder {
     }
 
     pub fn input(&mut self, name: &str, unit: &'static str, description: &str) -> u32 {
-        self.push(name, Kind::Real, Causality::Input, Variability::Continuous, Some(0.0), unit, description)
+        self.push(
+            name,
+            Kind::Real,
+            Causality::Input,
+            Variability::Continuous,
+            Some(0.0),
+            unit,
+            description,
+        )
     }
 
-    pub fn output(&mut self, name: &str, kind: Kind, unit: &'static str, description: &str, depends_on: &[u32]) -> u32 {
-        let variability = if kind == Kind::Real { Variability::Continuous } else { Variability::Discrete };
-        let vr = self.push(name, kind, Causality::Output, variability, None, unit, description);
+    pub fn output(
+        &mut self,
+        name: &str,
+        kind: Kind,
+        unit: &'static str,
+        description: &str,
+        depends_on: &[u32],
+    ) -> u32 {
+        let variability = if kind == Kind::Real {
+            Variability::Continuous
+        } else {
+            Variability::Discrete
+        };
+        let vr = self.push(
+            name,
+            kind,
+            Causality::Output,
+            variability,
+            None,
+            unit,
+            description,
+        );
         self.rows[vr as usize].depends_on = depends_on.to_vec();
         vr
     }
 
-    pub fn parameter(&mut self, name: &str, kind: Kind, start: f64, unit: &'static str, description: &str) -> u32 {
-        self.push(name, kind, Causality::Parameter, Variability::Fixed, Some(start), unit, description)
+    pub fn parameter(
+        &mut self,
+        name: &str,
+        kind: Kind,
+        start: f64,
+        unit: &'static str,
+        description: &str,
+    ) -> u32 {
+        self.push(
+            name,
+            kind,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(start),
+            unit,
+            description,
+        )
     }
 }

@@ -124,13 +124,20 @@ mod tests {
 
     #[test]
     fn no_pulling_matches_modelica_elastobacklash() {
-        let m = MeshDamping { d: 2.0, d_gap: 0.0, no_pulling: true };
+        let m = MeshDamping {
+            d: 2.0,
+            d_gap: 0.0,
+            no_pulling: true,
+        };
         for &(contact, kg) in &[(Contact::Drive, 3.0), (Contact::Back, -3.0)] {
             for i in -40..=40 {
                 let xdot = i as f64 * 0.1;
                 let r = classify_regime(regime_indicators(contact, kg, m.d * xdot));
                 let f = m.force(contact, r, kg, xdot);
-                assert!((f - modelica(contact, kg, m.d * xdot)).abs() < 1e-12, "{contact:?} {xdot}");
+                assert!(
+                    (f - modelica(contact, kg, m.d * xdot)).abs() < 1e-12,
+                    "{contact:?} {xdot}"
+                );
                 if contact == Contact::Drive {
                     assert!(f >= 0.0);
                 } else {
@@ -142,11 +149,18 @@ mod tests {
 
     #[test]
     fn force_is_zero_at_contact_onset_with_no_pulling() {
-        let m = MeshDamping { d: 1e3, d_gap: 0.0, no_pulling: true };
+        let m = MeshDamping {
+            d: 1e3,
+            d_gap: 0.0,
+            no_pulling: true,
+        };
         let r = classify_regime(regime_indicators(Contact::Drive, 0.0, m.d * 0.5));
         assert_eq!(r, Regime::Limited);
         assert_eq!(m.force(Contact::Drive, r, 0.0, 0.5), 0.0);
-        let free = MeshDamping { no_pulling: false, ..m };
+        let free = MeshDamping {
+            no_pulling: false,
+            ..m
+        };
         assert_eq!(free.force(Contact::Drive, Regime::Full, 0.0, 0.5), 500.0);
         assert_eq!(m.force(Contact::Gap, Regime::Full, 0.0, 0.5), 0.0);
     }

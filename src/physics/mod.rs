@@ -20,7 +20,15 @@ pub fn reduced_mass(j_a: f64, rb_a: f64, j_b: f64, rb_b: f64) -> f64 {
 /// Force on the LOA that the flange torques alone would produce in a rigid mesh \[N\]:
 /// `F_s = m_red * (rb_a*tau_a/J_a - rb_b*tau_b/J_b)` (seed 003, `F_sr`; our `tau_b` is the torque
 /// the outside applies to the wheel, hence the minus sign).
-pub fn static_mesh_force(m_red: f64, j_a: f64, rb_a: f64, tau_a: f64, j_b: f64, rb_b: f64, tau_b: f64) -> f64 {
+pub fn static_mesh_force(
+    m_red: f64,
+    j_a: f64,
+    rb_a: f64,
+    tau_a: f64,
+    j_b: f64,
+    rb_b: f64,
+    tau_b: f64,
+) -> f64 {
     m_red * (rb_a * tau_a / j_a - rb_b * tau_b / j_b)
 }
 

@@ -23,8 +23,15 @@ pub const N_HARMONICS: usize = 8;
 /// A mesh-stiffness model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Stiffness {
-    Constant { k: f64 },
-    Fourier { k_mean: f64, k_cos: [f64; N_HARMONICS], k_sin: [f64; N_HARMONICS], n: usize },
+    Constant {
+        k: f64,
+    },
+    Fourier {
+        k_mean: f64,
+        k_cos: [f64; N_HARMONICS],
+        k_sin: [f64; N_HARMONICS],
+        n: usize,
+    },
     Piecewise(Piecewise),
 }
 
@@ -41,11 +48,19 @@ pub struct Piecewise {
 impl Stiffness {
     /// Fourier model, keeping only the harmonics up to the last non-zero one.
     pub fn fourier(k_mean: f64, k_cos: [f64; N_HARMONICS], k_sin: [f64; N_HARMONICS]) -> Self {
-        let n = (0..N_HARMONICS).rev().find(|&j| k_cos[j] != 0.0 || k_sin[j] != 0.0).map_or(0, |j| j + 1);
+        let n = (0..N_HARMONICS)
+            .rev()
+            .find(|&j| k_cos[j] != 0.0 || k_sin[j] != 0.0)
+            .map_or(0, |j| j + 1);
         if n == 0 {
             return Stiffness::Constant { k: k_mean };
         }
-        Stiffness::Fourier { k_mean, k_cos, k_sin, n }
+        Stiffness::Fourier {
+            k_mean,
+            k_cos,
+            k_sin,
+            n,
+        }
     }
 
     /// Rectangular model (seed 004). `eps` in `[1, 2)`.
@@ -58,10 +73,16 @@ impl Stiffness {
     pub fn trapezoidal(eps: f64, k_min: f64, k_max: f64, ramp: f64) -> Self {
         let d = eps - 1.0;
         if d <= 0.0 || k_min == k_max {
-            return Stiffness::Constant { k: if d <= 0.0 { k_min } else { k_max } };
+            return Stiffness::Constant {
+                k: if d <= 0.0 { k_min } else { k_max },
+            };
         }
         let pw = if ramp <= 0.0 {
-            Piecewise { bp: vec![0.0, d], k0: vec![k_max, k_min], k1: vec![k_max, k_min] }
+            Piecewise {
+                bp: vec![0.0, d],
+                k0: vec![k_max, k_min],
+                k1: vec![k_max, k_min],
+            }
         } else {
             let r = 0.5 * ramp;
             Piecewise {
@@ -80,7 +101,9 @@ impl Stiffness {
             Stiffness::Fourier { k_mean, .. } => *k_mean,
             Stiffness::Piecewise(p) => {
                 let n = p.k0.len();
-                (0..n).map(|i| 0.5 * (p.k0[i] + p.k1[i]) * (p.end(i) - p.bp[i])).sum()
+                (0..n)
+                    .map(|i| 0.5 * (p.k0[i] + p.k1[i]) * (p.end(i) - p.bp[i]))
+                    .sum()
             }
         }
     }
@@ -89,10 +112,25 @@ impl Stiffness {
     pub fn max(&self) -> f64 {
         match self {
             Stiffness::Constant { k } => *k,
-            Stiffness::Fourier { k_mean, k_cos, k_sin, .. } => {
-                k_mean + k_cos.iter().chain(k_sin.iter()).map(|v| v.abs()).sum::<f64>()
+            Stiffness::Fourier {
+                k_mean,
+                k_cos,
+                k_sin,
+                ..
+            } => {
+                k_mean
+                    + k_cos
+                        .iter()
+                        .chain(k_sin.iter())
+                        .map(|v| v.abs())
+                        .sum::<f64>()
             }
-            Stiffness::Piecewise(p) => p.k0.iter().chain(p.k1.iter()).cloned().fold(f64::MIN, f64::max),
+            Stiffness::Piecewise(p) => {
+                p.k0.iter()
+                    .chain(p.k1.iter())
+                    .cloned()
+                    .fold(f64::MIN, f64::max)
+            }
         }
     }
 
@@ -123,7 +161,12 @@ impl Stiffness {
     pub fn eval(&self, m: i64, phase: f64) -> (f64, f64) {
         match self {
             Stiffness::Constant { k } => (*k, 0.0),
-            Stiffness::Fourier { k_mean, k_cos, k_sin, n } => {
+            Stiffness::Fourier {
+                k_mean,
+                k_cos,
+                k_sin,
+                n,
+            } => {
                 let (s1, c1) = phase.sin_cos();
                 let (mut s, mut c) = (s1, c1);
                 let (mut k, mut dk) = (*k_mean, 0.0);
@@ -208,7 +251,9 @@ mod tests {
             let p = -50.0 + 0.731 * i as f64;
             let direct: f64 = 5e8
                 + (0..N_HARMONICS)
-                    .map(|j| kc[j] * ((j + 1) as f64 * p).cos() + ks[j] * ((j + 1) as f64 * p).sin())
+                    .map(|j| {
+                        kc[j] * ((j + 1) as f64 * p).cos() + ks[j] * ((j + 1) as f64 * p).sin()
+                    })
                     .sum::<f64>();
             let ddirect: f64 = (0..N_HARMONICS)
                 .map(|j| {

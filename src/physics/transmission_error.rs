@@ -16,7 +16,10 @@ pub struct TransmissionError {
 impl TransmissionError {
     /// From amplitudes \[m\], orders \[1\] and phases \[rad\].
     pub fn new(amplitude: &[f64; N_TE], order: &[f64; N_TE], phase: &[f64; N_TE]) -> Self {
-        let terms = (0..N_TE).filter(|&j| amplitude[j] != 0.0).map(|j| (amplitude[j], order[j], phase[j])).collect();
+        let terms = (0..N_TE)
+            .filter(|&j| amplitude[j] != 0.0)
+            .map(|j| (amplitude[j], order[j], phase[j]))
+            .collect();
         TransmissionError { terms }
     }
 
@@ -39,7 +42,10 @@ impl TransmissionError {
 
     /// `d2e/dtheta2` \[m/rad^2\].
     pub fn second_derivative(&self, theta: f64) -> f64 {
-        self.terms.iter().map(|&(a, o, p)| -a * o * o * (o * theta + p).sin()).sum()
+        self.terms
+            .iter()
+            .map(|&(a, o, p)| -a * o * o * (o * theta + p).sin())
+            .sum()
     }
 }
 

@@ -1,11 +1,23 @@
 use super::*;
 
 fn defaults() -> Vec<f64> {
-    GearStage::variables().iter().map(|v| v.start.unwrap_or(0.0)).collect()
+    GearStage::variables()
+        .iter()
+        .map(|v| v.start.unwrap_or(0.0))
+        .collect()
 }
 
 fn inputs(tau_a: f64, tau_b: f64) -> Vec<InputSignal> {
-    vec![InputSignal { value: tau_a, ..Default::default() }, InputSignal { value: tau_b, ..Default::default() }]
+    vec![
+        InputSignal {
+            value: tau_a,
+            ..Default::default()
+        },
+        InputSignal {
+            value: tau_b,
+            ..Default::default()
+        },
+    ]
 }
 
 #[test]
@@ -52,7 +64,11 @@ fn equilibrium_start_has_no_transient() {
     let f0 = tau_a / defaults::RB_A;
     assert!((m.output(vr::FORCE, &u) - f0).abs() < 1e-9 * f0);
     m.do_step(&u, 0.0, 0.05).unwrap();
-    assert!((m.output(vr::FORCE, &u) - f0).abs() < 1e-6 * f0, "{}", m.output(vr::FORCE, &u));
+    assert!(
+        (m.output(vr::FORCE, &u) - f0).abs() < 1e-6 * f0,
+        "{}",
+        m.output(vr::FORCE, &u)
+    );
     assert_eq!(m.output(vr::CONTACT, &u), 1.0);
     assert_eq!(m.output(vr::IMPACTS, &u), 0.0);
 }

@@ -1,0 +1,132 @@
+"""Physics of GearStage checked against closed forms and conservation laws (issue 2, points 2-5)."""
+import math
+
+import numpy as np
+from conftest import J_A, J_B, K_MEAN, M_RED, RB_A, RB_B, TAU_RATED, W_RATED, rel_max_err, simulate
+
+
+def closed_form_delta(t, m, c, k, F, A, Om, p):
+    """q(t) of m q'' + c q' + k q = F + k e + c e', e = A sin(Om t + p), from rest (q = q' = 0).
+
+    Steady state: F/k + A Im[H e^{i(Om t + p)}], H = (k + i c Om)/(k - m Om^2 + i c Om);
+    plus the underdamped homogeneous solution fitted to the initial conditions.
+    """
+    H = (k + 1j * c * Om) / (k - m * Om**2 + 1j * c * Om)
+    qp = lambda tt: F / k + A * np.imag(H * np.exp(1j * (Om * tt + p)))
+    dqp0 = A * np.imag(1j * Om * H * np.exp(1j * p))
+    wn = math.sqrt(k / m)
+    zeta = c / (2 * math.sqrt(k * m))
+    wd = wn * math.sqrt(1 - zeta**2)
+    C1 = -qp(0.0)
+    C2 = (-dqp0 + zeta * wn * C1) / wd
+    return qp(t) + np.exp(-zeta * wn * t) * (C1 * np.cos(wd * t) + C2 * np.sin(wd * t))
+
+
+def test_closed_form_linear_mesh_with_sinusoidal_te(gearstage):
+    A, order, phase, w_ref = 1e-5, 14.0, 0.4, W_RATED
+    d = 444.0  # zeta ~ 0.01, so the free vibration lasts through the run
+    tau_a, tau_b = 50.0, -200.0
+    F = M_RED * (RB_A * tau_a / J_A - RB_B * tau_b / J_B)
+    sv = {
+        "backlash": 0.0,
+        "mesh.stiffnessModel": 1,
+        "mesh.k_mean": K_MEAN,
+        "mesh.d": d,
+        "excitation": 2,
+        "w_ref": w_ref,
+        "te.amplitude[1]": A,
+        "te.order[1]": order,
+        "te.phase[1]": phase,
+        "flange_a.tau": tau_a,
+        "flange_b.tau": tau_b,
+        "rtol": 1e-10,
+    }
+    stop = 0.02  # ~7 periods of the TE, ~70 of the mesh mode
+    r = simulate(gearstage, stop, 1e-5, sv, ["mesh.delta", "mesh.te"])
+    ref = closed_form_delta(r["time"], M_RED, d, K_MEAN, F, A, order * w_ref, phase)
+    err = rel_max_err(r["mesh.delta"], ref)
+    print(f"closed form: max rel error {err:.3e}")
+    assert err < 1e-6
+    assert np.allclose(r["mesh.te"], A * np.sin(order * w_ref * r["time"] + phase), rtol=0, atol=1e-15)
+
+
+SEED003_LOADED = {
+    "w_a_start": W_RATED,
+    "startInEquilibrium": True,
+    "flange_a.tau": TAU_RATED,
+    "flange_b.tau": -TAU_RATED * RB_B / RB_A,
+}
+
+
+def test_step_independence(gearstage):
+    out = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.phi", "mesh.impacts"]
+    # Light load (5 % rated) and a large TE: the teeth separate and rattle, with impacts.
+    sv = dict(SEED003_LOADED, **{"te.amplitude[1]": 5e-5})
+    sv["flange_a.tau"] *= 0.05
+    sv["flange_b.tau"] *= 0.05
+    fine = simulate(gearstage, 0.02, 1e-6, sv, out)
+    coarse = simulate(gearstage, 0.02, 1e-3, sv, out)
+    idx = np.searchsorted(fine["time"], coarse["time"] - 1e-12)
+    assert np.allclose(fine["time"][idx], coarse["time"], atol=1e-12)
+    assert coarse["mesh.impacts"][-1] > 5
+    for name in out:
+        err = rel_max_err(fine[name][idx], coarse[name])
+        print(f"{name}: {err:.2e}")
+        assert err < 1e-6, name
+
+
+def test_free_rattle_conserves_energy(gearstage):
+    sv = {
+        "mesh.d": 0.0,
+        "mesh.d_gap": 0.0,
+        "mesh.stiffnessModel": 1,
+        "te.amplitude[1]": 0.0,
+        "delta_start": 1e-4 + 2e-5,  # 20 um into the drive flank, at rest
+        "rtol": 1e-10,
+    }
+    r = simulate(gearstage, 0.12, 1e-4, sv, ["energy.stored", "mesh.impacts", "mesh.contact", "energy.input"])
+    e = r["energy.stored"]
+    drift = np.max(np.abs(e - e[0])) / e[0]
+    print(f"impacts {r['mesh.impacts'][-1]}, energy drift {drift:.2e}")
+    assert r["mesh.impacts"][-1] >= 100
+    assert set(np.unique(r["mesh.contact"])) == {-1, 0, 1}
+    assert abs(e[0] - 0.5 * K_MEAN * 2e-5**2) < 1e-12 * e[0]
+    assert drift < 1e-8
+    assert np.all(r["energy.input"] == 0)
+
+
+def test_damped_energy_balance(gearstage):
+    # Run-up from rest against a partial load, with backlash, TE, Fourier stiffness, damping.
+    sv = {"flange_a.tau": TAU_RATED, "flange_b.tau": -0.6 * TAU_RATED * RB_B / RB_A, "mesh.d_gap": 50.0}
+    r = simulate(
+        gearstage,
+        0.1,
+        1e-4,
+        sv,
+        ["energy.stored", "energy.input", "energy.dissipated", "energy.excitation", "mesh.impacts"],
+    )
+    stored = r["energy.stored"] - r["energy.stored"][0]
+    balance = r["energy.input"] + r["energy.excitation"] - r["energy.dissipated"] - stored
+    turnover = np.max(np.abs(r["energy.input"]) + np.abs(r["energy.dissipated"]) + np.abs(r["energy.excitation"]))
+    print(f"balance {np.max(np.abs(balance)) / turnover:.2e} of {turnover:.3e} J")
+    assert r["energy.dissipated"][-1] > 0
+    assert np.all(np.diff(r["energy.dissipated"]) >= -1e-15)
+    assert np.max(np.abs(balance)) < 1e-6 * turnover
+
+
+def test_excitation_follows_the_rotation(gearstage):
+    # Constant accelerating torque, no load: the stiffness is periodic in phi_a, not in time.
+    kc, z, phase0 = 3.27e7, 14, 0.3
+    sv = {"flange_a.tau": 50.0, "te.amplitude[1]": 0.0, "mesh.phase0": phase0, "backlash": 0.0}
+    r = simulate(gearstage, 0.2, 1e-4, sv, ["mesh.k", "flange_a.phi", "flange_a.w"])
+    phi = r["flange_a.phi"]
+    assert phi[-1] > 4 * 2 * math.pi  # several revolutions
+    assert np.allclose(r["mesh.k"], K_MEAN + kc * np.cos(z * phi + phase0), rtol=1e-12, atol=0)
+    # In time, the mesh period shrinks as the pinion speeds up: successive maxima of k get closer.
+    k = r["mesh.k"]
+    peaks = np.where((k[1:-1] > k[:-2]) & (k[1:-1] >= k[2:]))[0] + 1
+    gaps = np.diff(r["time"][peaks])
+    assert gaps[-1] < 0.5 * gaps[1]
+    # And each peak sits at the same mesh phase.
+    ph = np.mod(z * phi[peaks] + phase0 + math.pi, 2 * math.pi) - math.pi
+    assert np.max(np.abs(ph)) < 2 * math.pi * 0.05
