@@ -74,19 +74,11 @@ impl Logger {
             return;
         };
         let cat_name = CString::new(CATEGORIES[cat as usize].0).unwrap_or_default();
-        let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+        // The message is passed as the format string with '%' escaped, so it reads right both
+        // in loggers that format (printf) and in loggers that print the format as is.
+        let text = CString::new(msg.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
         // SAFETY: `f` is the master's logger; every pointer passed is a valid NUL-terminated
-        // string that outlives the call, and the message goes through "%s" so a '%' in it is
-        // never read as a format directive.
-        unsafe {
-            f(
-                self.callbacks.componentEnvironment,
-                self.instance_name.as_ptr(),
-                status,
-                cat_name.as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            )
-        }
+        // string that outlives the call, and the format has no conversion directives.
+        unsafe { f(self.callbacks.componentEnvironment, self.instance_name.as_ptr(), status, cat_name.as_ptr(), text.as_ptr()) }
     }
 }

@@ -1,0 +1,375 @@
+"""FMI 2.0 lifecycle through fmpy's low-level FMU2Slave (issue 2, point 6)."""
+import ctypes
+import math
+import threading
+
+import numpy as np
+import pytest
+from conftest import RB_A, RB_B, TAU_RATED, W_RATED
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2LastSuccessfulTime,
+)
+
+
+class Harness:
+    """One extracted FMU; makes instances whose log messages are collected."""
+
+    def __init__(self, fmu):
+        self.md = read_model_description(fmu)
+        self.dir = extract(fmu)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self._cb = fmi2CallbackFunctions()
+        self._cb.logger = fmi2CallbackLoggerTYPE(self._log)
+        libc = ctypes.CDLL(None)
+        self._cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(libc.calloc)
+        self._cb.freeMemory = fmi2CallbackFreeMemoryTYPE(libc.free)
+
+    def _log(self, env, name, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+    def slave(self, name="gear", guid=None):
+        s = FMU2Slave(
+            guid=guid or self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate(callbacks=self._cb)
+        return s
+
+    def start(self, params=None, name="gear"):
+        s = self.slave(name)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        self.set(s, params or {})
+        s.exitInitializationMode()
+        return s
+
+    def set(self, s, params):
+        for k, v in params.items():
+            if isinstance(v, bool):
+                s.setBoolean([self.vr[k]], [v])
+            elif isinstance(v, int):
+                s.setInteger([self.vr[k]], [v])
+            else:
+                s.setReal([self.vr[k]], [v])
+
+    def run(self, s, t0, n, h, names):
+        out = []
+        t = t0
+        for _ in range(n):
+            s.doStep(t, h)
+            t += h
+            out.append(s.getReal([self.vr[k] for k in names]))
+        return np.array(out), t
+
+    def last_error(self):
+        errs = [m for m in self.messages if m[0] >= 3]
+        return errs[-1][2] if errs else ""
+
+
+LOADED = {
+    "w_a_start": W_RATED,
+    "startInEquilibrium": True,
+    "flange_a.tau": TAU_RATED * 0.05,
+    "flange_b.tau": -TAU_RATED * 0.05 * RB_B / RB_A,
+    "te.amplitude[1]": 5e-5,
+}
+OUT = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.w", "energy.stored"]
+
+
+@pytest.fixture(scope="module")
+def hx(gearstage):
+    return Harness(gearstage)
+
+
+def test_state_get_set_serialize_continue_identically(hx):
+    s = hx.start(LOADED)
+    _, t = hx.run(s, 0.0, 50, 1e-4, OUT)
+    state = s.getFMUstate()
+    blob = s.serializeFMUstate(state)
+    ref, _ = hx.run(s, t, 100, 1e-4, OUT)
+    s.setFMUstate(state)
+    again, _ = hx.run(s, t, 100, 1e-4, OUT)
+    assert np.array_equal(ref, again)
+    # Deserialized into a fresh instance (that never stepped): bit-identical too.
+    other = hx.start({}, name="fresh")
+    st2 = other.deSerializeFMUstate(blob)
+    other.setFMUstate(st2)
+    third, _ = hx.run(other, t, 100, 1e-4, OUT)
+    assert np.array_equal(ref, third)
+    ints = other.getInteger([hx.vr["mesh.impacts"]])[0]
+    assert ints > 0
+    s.freeFMUstate(state)
+    other.freeFMUstate(st2)
+    for x in (s, other):
+        x.terminate()
+        x.freeInstance()
+    # Garbage is refused, not crashed on.
+    y = hx.start({}, name="garbage")
+    with pytest.raises(FMICallException):
+        y.deSerializeFMUstate(b"\x00" * 40)
+    assert "not a serialized state" in hx.last_error()
+    y.freeInstance()
+
+
+def _solo(hx, params, name):
+    s = hx.start(params, name=name)
+    r, _ = hx.run(s, 0.0, 200, 1e-4, OUT)
+    s.terminate()
+    s.freeInstance()
+    return r
+
+
+def test_two_instances_side_by_side_and_in_threads(hx):
+    pa = dict(LOADED)
+    pb = dict(LOADED, **{"J_a": 0.002, "mesh.stiffnessModel": 3})
+    a, b = hx.start(pa, "a"), hx.start(pb, "b")
+    ra, rb = [], []
+    t = 0.0
+    for _ in range(200):  # interleaved calls
+        a.doStep(t, 1e-4)
+        b.doStep(t, 1e-4)
+        t += 1e-4
+        ra.append(a.getReal([hx.vr[k] for k in OUT]))
+        rb.append(b.getReal([hx.vr[k] for k in OUT]))
+    solo_a, solo_b = _solo(hx, pa, "sa"), _solo(hx, pb, "sb")
+    assert np.array_equal(np.array(ra), solo_a)
+    assert np.array_equal(np.array(rb), solo_b)
+    assert not np.allclose(solo_a, solo_b)
+    # Separate threads.
+    res = {}
+
+    def work(key, params):
+        res[key] = _solo(hx, params, "thread-" + key)
+
+    th = [threading.Thread(target=work, args=(k, p)) for k, p in (("a", pa), ("b", pb))]
+    for x in th:
+        x.start()
+    for x in th:
+        x.join()
+    assert np.array_equal(res["a"], solo_a) and np.array_equal(res["b"], solo_b)
+
+
+def test_wrong_call_order_gives_error(hx):
+    s = hx.slave("order")
+    with pytest.raises(FMICallException) as e:
+        s.doStep(0.0, 1e-3)
+    assert e.value.status == 3
+    assert "not allowed in state Instantiated" in hx.last_error()
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.getReal([hx.vr["mesh.force"]])
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        s.enterInitializationMode()
+    s.reset()
+    # After reset, a normal run works.
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 1e-3)
+    with pytest.raises(FMICallException):
+        s.setReal([hx.vr["J_a"]], [0.5])  # fixed parameter in step mode
+    assert "fixed parameter" in hx.last_error()
+    s.freeInstance()
+
+
+def test_wrong_guid_and_model_exchange_give_null(hx):
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        hx.slave("g", guid="{00000000-0000-0000-0000-000000000000}")
+    assert "unknown GUID" in hx.last_error()
+    s = hx.slave("me")
+    comp = s.fmi2Instantiate(b"me2", 0, hx.md.guid.encode(), b"", ctypes.byref(hx._cb), 0, 0)
+    assert comp is None
+    assert "only Co-Simulation" in hx.last_error()
+    s.freeInstance()
+
+
+@pytest.mark.parametrize(
+    "name,value,where,text",
+    [
+        ("J_a", float("nan"), "set", "must be finite"),
+        ("mesh.k_mean", float("inf"), "set", "must be finite"),
+        ("J_a", -1.0, "exit", "J_a: must be finite and > 0"),
+        ("backlash", -1e-4, "exit", "backlash: must be finite and >= 0"),
+        ("mesh.d", -5.0, "exit", "mesh.d: must be finite and >= 0"),
+        ("mesh.contactRatio", 2.5, "exit", "mesh.contactRatio"),
+        ("rtol", 0.0, "exit", "rtol"),
+        ("maxStep", -1.0, "exit", "maxStep"),
+    ],
+)
+def test_bad_parameters_give_error_with_message(hx, name, value, where, text):
+    s = hx.slave("bad")
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    if name == "mesh.contactRatio":
+        s.setInteger([hx.vr["mesh.stiffnessModel"]], [3])
+    if where == "set":
+        with pytest.raises(FMICallException):
+            s.setReal([hx.vr[name]], [value])
+    else:
+        s.setReal([hx.vr[name]], [value])
+        with pytest.raises(FMICallException):
+            s.exitInitializationMode()
+    msg = hx.last_error()
+    assert name in msg and text in msg, msg
+    s.freeInstance()
+
+
+def test_bad_enumeration_and_nan_input_and_bad_steps(hx):
+    s = hx.slave("enum")
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        s.setInteger([hx.vr["mesh.stiffnessModel"]], [7])
+    assert "mesh.stiffnessModel" in hx.last_error()
+    s.freeInstance()
+    s = hx.start({})
+    with pytest.raises(FMICallException):
+        s.setReal([hx.vr["flange_a.tau"]], [float("nan")])
+    assert "flange_a.tau" in hx.last_error() and "finite" in hx.last_error()
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        s.doStep(0.0, -1e-3)
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        s.doStep(0.5, 1e-3)  # not the FMU time
+    assert "does not match the FMU time" in hx.last_error()
+    s.freeInstance()
+
+
+def test_tiny_zero_and_large_steps(hx):
+    s = hx.start(LOADED)
+    s.doStep(0.0, 0.0)
+    s.doStep(0.0, 1e-13)
+    s.doStep(1e-13, 1e-7)
+    t = 1e-13 + 1e-7
+    s.doStep(t, 0.1 - t)
+    big = s.getReal([hx.vr[k] for k in OUT])
+    steps = s.getInteger([hx.vr["solver.steps"]])[0]
+    assert steps > 1000  # the solver stepped as it needed inside one 0.1 s communication step
+    r = hx.start(LOADED, name="ref")
+    r.doStep(0.0, 0.1)
+    ref = r.getReal([hx.vr[k] for k in OUT])
+    assert np.allclose(big, ref, rtol=1e-6, atol=1e-12)
+    assert s.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(0.1, abs=1e-15)
+    for x in (s, r):
+        x.freeInstance()
+
+
+def test_status_cancel_directional_and_output_derivatives(hx):
+    s = hx.start(LOADED)
+    s.doStep(0.0, 1e-3)
+    with pytest.raises(FMICallException):
+        s.cancelStep()
+    with pytest.raises(FMICallException):
+        s.getDirectionalDerivative([hx.vr["mesh.force"]], [hx.vr["flange_a.tau"]], [1.0])
+    assert "not provided" in hx.last_error()
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    hx.set(s, LOADED)
+    s.exitInitializationMode()
+    s.doStep(0.0, 1e-3)
+    vr = hx.vr
+    d = s.getRealOutputDerivatives([vr["flange_a.phi"], vr["mesh.delta"], vr["flange_a.w"], vr["mesh.force"]], [1, 1, 1, 1])
+    w, a = s.getReal([vr["flange_a.w"], vr["flange_a.a"]])
+    assert d[0] == w and d[2] == a
+    # The force derivative against a finite difference along the trajectory.
+    st = s.getFMUstate()
+    f0 = s.getReal([vr["mesh.force"]])[0]
+    s.doStep(1e-3, 1e-8)
+    f1 = s.getReal([vr["mesh.force"]])[0]
+    assert abs((f1 - f0) / 1e-8 - d[3]) < 1e-3 * abs(d[3]) + 1.0
+    s.setFMUstate(st)
+    with pytest.raises(FMICallException):
+        s.getRealOutputDerivatives([vr["flange_a.phi"]], [2])
+    s.freeInstance()
+
+
+def test_input_interpolation_follows_a_ramp(hx):
+    # Ramp tau_a = c0 + c1 t given once by its derivative, against a master that sets the
+    # ramp value at every fine step (sample and hold at 1e-6 s).
+    c0, c1 = 10.0, 2000.0
+    base = {"backlash": 0.0, "te.amplitude[1]": 0.0, "mesh.stiffnessModel": 1}
+    s = hx.start(base, "interp")
+    s.setReal([hx.vr["flange_a.tau"]], [c0])
+    s.setRealInputDerivatives([hx.vr["flange_a.tau"]], [1], [c1])
+    t = 0.0
+    for _ in range(20):
+        s.doStep(t, 1e-3)
+        t += 1e-3
+    w_interp = s.getReal([hx.vr["flange_a.w"]])[0]
+    assert s.getReal([hx.vr["flange_a.tau"]])[0] == pytest.approx(c0 + c1 * 0.02)
+    f = hx.start(base, "fine")
+    t, h = 0.0, 1e-6
+    for _ in range(20000):
+        f.setReal([hx.vr["flange_a.tau"]], [c0 + c1 * (t + 0.5 * h)])
+        f.doStep(t, h)
+        t += h
+    w_fine = f.getReal([hx.vr["flange_a.w"]])[0]
+    j_eq = 0.0011 + 1.12 * (RB_A / RB_B) ** 2  # rigid-body reference
+    w_rigid = (c0 * 0.02 + 0.5 * c1 * 0.02**2) / j_eq
+    assert abs(w_interp - w_fine) < 1e-6 * abs(w_fine)
+    assert abs(w_interp - w_rigid) < 1e-3 * w_rigid
+    s.freeInstance()
+    f.freeInstance()
+
+
+def test_reset_restart_terminate_without_step_and_init_mode_reads(hx):
+    s = hx.slave("reset")
+    s.setupExperiment(startTime=0.0)
+    hx.set(s, {"flange_a.tau": 5.0})  # inputs before fmi2EnterInitializationMode
+    s.enterInitializationMode()
+    hx.set(s, {"delta_start": 1e-4 + 1e-5})
+    f_init = s.getReal([hx.vr["mesh.force"]])[0]  # fmi2GetReal in initialization mode
+    # phi_a = 0: e = 0 and k = k_mean + k_cos[1], so F = k*(delta - b) at rest.
+    assert f_init == pytest.approx((5.03e8 + 3.27e7) * 1e-5, rel=1e-9)
+    s.exitInitializationMode()
+    s.terminate()  # without a step
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    hx.set(s, LOADED)
+    s.exitInitializationMode()
+    first, _ = hx.run(s, 0.0, 50, 1e-4, OUT)
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    hx.set(s, LOADED)
+    s.exitInitializationMode()
+    second, _ = hx.run(s, 0.0, 50, 1e-4, OUT)
+    assert np.array_equal(first, second)
+    s.freeInstance()
+
+
+def test_debug_logging_categories(hx):
+    s = hx.slave("log")
+    n = len(hx.messages)
+    s.setDebugLogging(True, ["logAll"])
+    s.setupExperiment(startTime=0.0)
+    assert any("fmi2SetupExperiment" in m[2] for m in hx.messages[n:])
+    with pytest.raises(FMICallException):
+        s.setDebugLogging(True, ["noSuchCategory"])
+    assert "unknown log category" in hx.last_error()
+    s.freeInstance()
