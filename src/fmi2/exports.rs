@@ -716,3 +716,56 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         )
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::gear_stage::GearStage;
+    use crate::models::Model;
+
+    fn instantiate() -> fmi2Component {
+        let cb = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        let guid = std::ffi::CString::new(GearStage::GUID).unwrap();
+        // SAFETY: valid strings and callback struct that outlive the call.
+        unsafe { fmi2Instantiate(c"t".as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) }
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_and_the_instance_refuses_further_calls() {
+        let c = instantiate();
+        assert!(!c.is_null());
+        assert_eq!(guard(c, "test", |_| panic!("boom")), fmi2Fatal);
+        // SAFETY: `c` is a live instance from fmi2Instantiate.
+        unsafe {
+            assert_eq!(fmi2Reset(c), fmi2Error);
+            fmi2FreeInstance(c);
+        }
+    }
+
+    #[test]
+    fn null_and_foreign_pointers_are_refused() {
+        let mut junk = [0u64; 8];
+        // SAFETY: NULL is checked first; `junk` is readable memory without our magic number.
+        unsafe {
+            assert_eq!(fmi2Reset(std::ptr::null_mut()), fmi2Error);
+            assert_eq!(fmi2Reset(junk.as_mut_ptr() as fmi2Component), fmi2Error);
+            fmi2FreeInstance(junk.as_mut_ptr() as fmi2Component);
+            assert!(fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, c"{x}".as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
+        }
+        let c = instantiate();
+        let mut v = [0.0f64; 1];
+        // SAFETY: `c` is live; NULL arrays with n > 0 are reported, not dereferenced.
+        unsafe {
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+            fmi2EnterInitializationMode(c);
+            assert_eq!(fmi2GetReal(c, std::ptr::null(), 1, v.as_mut_ptr()), fmi2Error);
+            fmi2FreeInstance(c);
+        }
+    }
+}

@@ -44,3 +44,18 @@ def rel_max_err(a, b):
     """max |a - b| / max |b|."""
     a, b = np.asarray(a), np.asarray(b)
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
+
+
+def read_scenario(name):
+    """Scenario file tests/scenarios/<name>.txt -> (stop_time, step, start_values)."""
+    vals = {}
+    for line in (ROOT / "tests" / "scenarios" / f"{name}.txt").read_text().splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line:
+            k, v = (p.strip() for p in line.split("=", 1))
+            vals[k] = float(v)
+    stop, step = vals.pop("stop_time"), vals.pop("step")
+    bools = {"startInEquilibrium", "mesh.noPulling"}
+    ints = {"excitation", "mesh.stiffnessModel", "z_a", "z_b"}
+    sv = {k: (bool(v) if k in bools else int(v) if k in ints else v) for k, v in vals.items()}
+    return stop, step, sv

@@ -1,0 +1,107 @@
+//! Loads dist/GearStage.fmu with the `fmi` crate (a Rust master) and checks that it gives
+//! the same numbers as fmpy on the same scenario (issue 2, point 7).
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scenario(name: &str) -> (f64, f64, Vec<(String, f64)>) {
+    let text = std::fs::read_to_string(root().join(format!("tests/scenarios/{name}.txt"))).unwrap();
+    let mut kv: Vec<(String, f64)> = text
+        .lines()
+        .map(|l| l.split('#').next().unwrap().trim())
+        .filter(|l| !l.is_empty())
+        .map(|l| {
+            let (k, v) = l.split_once('=').unwrap();
+            (k.trim().to_string(), v.trim().parse().unwrap())
+        })
+        .collect();
+    let take = |kv: &mut Vec<(String, f64)>, k: &str| {
+        let i = kv.iter().position(|(n, _)| n == k).unwrap();
+        kv.remove(i).1
+    };
+    let stop = take(&mut kv, "stop_time");
+    let step = take(&mut kv, "step");
+    (stop, step, kv)
+}
+
+const OUTPUTS: [&str; 6] = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.phi", "mesh.k", "energy.stored"];
+
+fn run_rust_master(fmu: &PathBuf, name: &str) -> Vec<Vec<f64>> {
+    let import: Fmi2Import = fmi::import::from_path(fmu).expect("load FMU");
+    let md = import.model_description();
+    let vars: HashMap<String, (u32, String)> = md
+        .get_model_variables()
+        .map(|v| (v.name.clone(), (v.value_reference, format!("{:?}", v.elem))))
+        .collect();
+    let (stop, step, params) = scenario(name);
+    let mut inst = import.instantiate_cs("rust-master", false, false).expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    for (k, v) in &params {
+        let (vr, kind) = &vars[k];
+        if kind.starts_with("Boolean") {
+            inst.set_boolean(&[*vr], &[(*v != 0.0) as i32]).unwrap();
+        } else if kind.starts_with("Integer") || kind.starts_with("Enumeration") {
+            inst.set_integer(&[*vr], &[*v as i32]).unwrap();
+        } else {
+            inst.set_real(&[*vr], &[*v]).unwrap();
+        }
+    }
+    inst.exit_initialization_mode().unwrap();
+    let vrs: Vec<u32> = OUTPUTS.iter().map(|n| vars[*n].0).collect();
+    let n = (stop / step).round() as usize;
+    let mut rows = Vec::with_capacity(n + 1);
+    let mut out = vec![0.0; vrs.len()];
+    inst.get_real(&vrs, &mut out).unwrap();
+    rows.push(out.clone());
+    let mut t = 0.0;
+    for i in 0..n {
+        inst.do_step(t, step, true).unwrap();
+        t = (i + 1) as f64 * step;
+        inst.get_real(&vrs, &mut out).unwrap();
+        rows.push(out.clone());
+    }
+    inst.terminate().unwrap();
+    rows
+}
+
+#[test]
+fn rust_master_matches_fmpy() {
+    let fmu = root().join("dist/GearStage.fmu");
+    assert!(fmu.exists(), "run scripts/build-fmus first");
+    let rust = run_rust_master(&fmu, "seed003_rated");
+    let py = root().join(".venv/bin/python");
+    assert!(py.exists(), "run scripts/setup first");
+    let csv = tempfile::NamedTempFile::new().unwrap();
+    let status = Command::new(py)
+        .current_dir(root().join("tests/python"))
+        .arg("run_scenario.py")
+        .arg("seed003_rated")
+        .arg(csv.path())
+        .args(OUTPUTS)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let text = std::fs::read_to_string(csv.path()).unwrap();
+    let fmpy: Vec<Vec<f64>> = text.lines().map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(fmpy.len(), rust.len(), "same number of communication points");
+    let mut worst: f64 = 0.0;
+    for (j, name) in OUTPUTS.iter().enumerate() {
+        let scale = rust.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+        let err = rust.iter().zip(&fmpy).map(|(a, b)| (a[j] - b[j]).abs()).fold(0.0, f64::max) / scale;
+        println!("{name}: max rel difference {err:e}");
+        worst = worst.max(err);
+    }
+    assert!(worst <= 1e-12, "rust master and fmpy differ by {worst}");
+    // The run did real work: the force oscillates around the rated tooth force.
+    let f: Vec<f64> = rust.iter().map(|r| r[1]).collect();
+    let mean = f.iter().sum::<f64>() / f.len() as f64;
+    assert!((mean - 79.028_661_397_354_92 / 0.032_889_241_727_506_8).abs() < 0.05 * mean, "{mean}");
+}
