@@ -208,7 +208,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="startInEquilibrium" valueReference="42" description="start at the static equilibrium deflection under the start torques" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="startInEquilibrium" valueReference="42" description="start at the static equilibrium deflection under the start torques, teeth following the TE" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 44 -->

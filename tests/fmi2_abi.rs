@@ -90,12 +90,24 @@ fn enum_values_and_callback_struct_layout_match_the_headers() {
     assert_eq!(t::fmi2CoSimulation, sys::fmi2Type_fmi2CoSimulation);
     assert_eq!(t::fmi2DoStepStatus, sys::fmi2StatusKind_fmi2DoStepStatus);
     assert_eq!(t::fmi2PendingStatus, sys::fmi2StatusKind_fmi2PendingStatus);
-    assert_eq!(t::fmi2LastSuccessfulTime, sys::fmi2StatusKind_fmi2LastSuccessfulTime);
+    assert_eq!(
+        t::fmi2LastSuccessfulTime,
+        sys::fmi2StatusKind_fmi2LastSuccessfulTime
+    );
     assert_eq!(t::fmi2Terminated, sys::fmi2StatusKind_fmi2Terminated);
-    assert_eq!(std::mem::size_of::<t::fmi2CallbackFunctions>(), std::mem::size_of::<sys::fmi2CallbackFunctions>());
-    assert_eq!(std::mem::align_of::<t::fmi2CallbackFunctions>(), std::mem::align_of::<sys::fmi2CallbackFunctions>());
+    assert_eq!(
+        std::mem::size_of::<t::fmi2CallbackFunctions>(),
+        std::mem::size_of::<sys::fmi2CallbackFunctions>()
+    );
+    assert_eq!(
+        std::mem::align_of::<t::fmi2CallbackFunctions>(),
+        std::mem::align_of::<sys::fmi2CallbackFunctions>()
+    );
     let ours = std::mem::offset_of!(t::fmi2CallbackFunctions, componentEnvironment);
-    assert_eq!(ours, std::mem::offset_of!(sys::fmi2CallbackFunctions, componentEnvironment));
+    assert_eq!(
+        ours,
+        std::mem::offset_of!(sys::fmi2CallbackFunctions, componentEnvironment)
+    );
     assert_eq!(
         std::mem::offset_of!(t::fmi2CallbackFunctions, stepFinished),
         std::mem::offset_of!(sys::fmi2CallbackFunctions, stepFinished)
@@ -108,9 +120,16 @@ fn the_shared_library_exports_exactly_the_34_functions() {
     if !lib.exists() {
         panic!("build the release library first (scripts/build-fmus)");
     }
-    let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&lib).output().expect("nm");
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&lib)
+        .output()
+        .expect("nm");
     let text = String::from_utf8_lossy(&out.stdout);
-    let mut syms: Vec<&str> = text.split_whitespace().filter(|s| s.starts_with("fmi2")).collect();
+    let mut syms: Vec<&str> = text
+        .split_whitespace()
+        .filter(|s| s.starts_with("fmi2"))
+        .collect();
     syms.sort();
     syms.dedup();
     assert_eq!(syms.len(), 34, "{syms:?}");

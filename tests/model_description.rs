@@ -30,7 +30,10 @@ fn attrs(e: &quick_xml::events::BytesStart) -> HashMap<String, String> {
     e.attributes()
         .map(|a| {
             let a = a.unwrap();
-            (String::from_utf8(a.key.as_ref().to_vec()).unwrap(), a.unescape_value().unwrap().into_owned())
+            (
+                String::from_utf8(a.key.as_ref().to_vec()).unwrap(),
+                a.unescape_value().unwrap().into_owned(),
+            )
         })
         .collect()
 }
@@ -49,14 +52,23 @@ fn parse(xml: &str) -> Parsed {
                 match name.as_str() {
                     "fmiModelDescription" => p.root = a,
                     "CoSimulation" => p.cosim = a,
-                    "ScalarVariable" => p.vars.push(XmlVar { attrs: a, ..Default::default() }),
-                    "Real" | "Integer" | "Boolean" | "Enumeration" if section == "ModelVariables" => {
+                    "ScalarVariable" => p.vars.push(XmlVar {
+                        attrs: a,
+                        ..Default::default()
+                    }),
+                    "Real" | "Integer" | "Boolean" | "Enumeration"
+                        if section == "ModelVariables" =>
+                    {
                         let v = p.vars.last_mut().unwrap();
                         v.elem = name;
                         v.elem_attrs = a;
                     }
                     "SimpleType" => current_enum = a["name"].clone(),
-                    "Item" => p.enum_items.entry(current_enum.clone()).or_default().push((a["name"].clone(), a["value"].parse().unwrap())),
+                    "Item" => p
+                        .enum_items
+                        .entry(current_enum.clone())
+                        .or_default()
+                        .push((a["name"].clone(), a["value"].parse().unwrap())),
                     "Category" => p.categories.push(a["name"].clone()),
                     "Outputs" | "InitialUnknowns" | "ModelVariables" => section = name,
                     "Unknown" if section == "Outputs" => p.outputs.push(a),
@@ -71,7 +83,11 @@ fn parse(xml: &str) -> Parsed {
 }
 
 fn check_model<M: Model>() {
-    let path = format!("{}/modelDescription/{}.xml", env!("CARGO_MANIFEST_DIR"), M::NAME);
+    let path = format!(
+        "{}/modelDescription/{}.xml",
+        env!("CARGO_MANIFEST_DIR"),
+        M::NAME
+    );
     let xml = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("missing {path}"));
     let p = parse(&xml);
     let table = M::variables();
@@ -89,15 +105,28 @@ fn check_model<M: Model>() {
     ] {
         assert_eq!(p.cosim[k], v, "{k}");
     }
-    assert_eq!(p.categories, ["logEvents", "logStatusWarning", "logStatusError", "logAll"]);
+    assert_eq!(
+        p.categories,
+        ["logEvents", "logStatusWarning", "logStatusError", "logAll"]
+    );
     assert_eq!(p.vars.len(), table.len());
     let mut index_of = HashMap::new();
     for (i, (x, v)) in p.vars.iter().zip(table).enumerate() {
         index_of.insert(v.vr, i + 1);
         assert_eq!(x.attrs["name"], v.name);
-        assert_eq!(x.attrs["valueReference"].parse::<u32>().unwrap(), v.vr, "{}", v.name);
+        assert_eq!(
+            x.attrs["valueReference"].parse::<u32>().unwrap(),
+            v.vr,
+            "{}",
+            v.name
+        );
         assert_eq!(x.attrs["causality"], causality(v.causality), "{}", v.name);
-        assert_eq!(x.attrs["variability"], variability(v.variability), "{}", v.name);
+        assert_eq!(
+            x.attrs["variability"],
+            variability(v.variability),
+            "{}",
+            v.name
+        );
         let (elem, start) = match v.kind {
             Kind::Real => ("Real", v.start.map(real)),
             Kind::Integer => ("Integer", v.start.map(|s| (s as i64).to_string())),
@@ -106,14 +135,28 @@ fn check_model<M: Model>() {
                 assert_eq!(x.elem_attrs["declaredType"], t, "{}", v.name);
                 let items = &p.enum_items[t];
                 let s = v.start.unwrap() as i32;
-                assert!(items.iter().any(|(_, val)| *val == s), "start of {} not an item", v.name);
+                assert!(
+                    items.iter().any(|(_, val)| *val == s),
+                    "start of {} not an item",
+                    v.name
+                );
                 ("Enumeration", v.start.map(|s| (s as i64).to_string()))
             }
         };
         assert_eq!(x.elem, elem, "{}", v.name);
-        assert_eq!(x.elem_attrs.get("start").cloned(), start, "start of {}", v.name);
+        assert_eq!(
+            x.elem_attrs.get("start").cloned(),
+            start,
+            "start of {}",
+            v.name
+        );
         if let Some(s) = x.elem_attrs.get("start").filter(|_| v.kind == Kind::Real) {
-            assert_eq!(s.parse::<f64>().unwrap(), v.start.unwrap(), "start of {} round-trips", v.name);
+            assert_eq!(
+                s.parse::<f64>().unwrap(),
+                v.start.unwrap(),
+                "start of {} round-trips",
+                v.name
+            );
         }
         if v.kind == Kind::Real && !v.unit.is_empty() {
             assert_eq!(x.elem_attrs["unit"], v.unit, "{}", v.name);
@@ -123,28 +166,55 @@ fn check_model<M: Model>() {
         }
     }
     // ModelStructure: every output, in order, with exactly its direct input dependencies.
-    let outputs: Vec<_> = table.iter().filter(|v| v.causality == Causality::Output).collect();
+    let outputs: Vec<_> = table
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
     assert_eq!(p.outputs.len(), outputs.len());
     assert_eq!(p.initial_unknowns.len(), outputs.len());
     for ((u, iu), v) in p.outputs.iter().zip(&p.initial_unknowns).zip(&outputs) {
         assert_eq!(u["index"].parse::<usize>().unwrap(), index_of[&v.vr]);
         assert_eq!(iu["index"], u["index"]);
-        let deps: Vec<usize> = u["dependencies"].split_whitespace().map(|d| d.parse().unwrap()).collect();
+        let deps: Vec<usize> = u["dependencies"]
+            .split_whitespace()
+            .map(|d| d.parse().unwrap())
+            .collect();
         let want: Vec<usize> = v.depends_on.iter().map(|d| index_of[d]).collect();
         assert_eq!(deps, want, "dependencies of {}", v.name);
     }
     // And the file is exactly what the table generates.
-    assert_eq!(xml, model_description::<M>(), "regenerate with cargo run --bin write-model-descriptions");
+    assert_eq!(
+        xml,
+        model_description::<M>(),
+        "regenerate with cargo run --bin write-model-descriptions"
+    );
 }
 
 #[test]
 fn gear_stage_xml_matches_the_variable_table() {
     check_model::<GearStage>();
-    let names: Vec<&str> = GearStage::variables().iter().map(|v| v.name.as_str()).collect();
+    let names: Vec<&str> = GearStage::variables()
+        .iter()
+        .map(|v| v.name.as_str())
+        .collect();
     for required in [
-        "flange_a.tau", "flange_b.tau", "flange_a.phi", "flange_b.phi", "flange_a.w", "flange_b.w", "flange_a.a",
-        "flange_b.a", "mesh.delta", "mesh.te", "mesh.force", "mesh.k", "mesh.contact", "mesh.impacts",
-        "energy.stored", "energy.dissipated", "energy.input",
+        "flange_a.tau",
+        "flange_b.tau",
+        "flange_a.phi",
+        "flange_b.phi",
+        "flange_a.w",
+        "flange_b.w",
+        "flange_a.a",
+        "flange_b.a",
+        "mesh.delta",
+        "mesh.te",
+        "mesh.force",
+        "mesh.k",
+        "mesh.contact",
+        "mesh.impacts",
+        "energy.stored",
+        "energy.dissipated",
+        "energy.input",
     ] {
         assert!(names.contains(&required), "{required}");
     }

@@ -31,7 +31,14 @@ fn scenario(name: &str) -> (f64, f64, Vec<(String, f64)>) {
     (stop, step, kv)
 }
 
-const OUTPUTS: [&str; 6] = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.phi", "mesh.k", "energy.stored"];
+const OUTPUTS: [&str; 6] = [
+    "mesh.delta",
+    "mesh.force",
+    "flange_a.w",
+    "flange_b.phi",
+    "mesh.k",
+    "energy.stored",
+];
 
 fn run_rust_master(fmu: &PathBuf, name: &str) -> Vec<Vec<f64>> {
     let import: Fmi2Import = fmi::import::from_path(fmu).expect("load FMU");
@@ -41,7 +48,9 @@ fn run_rust_master(fmu: &PathBuf, name: &str) -> Vec<Vec<f64>> {
         .map(|v| (v.name.clone(), (v.value_reference, format!("{:?}", v.elem))))
         .collect();
     let (stop, step, params) = scenario(name);
-    let mut inst = import.instantiate_cs("rust-master", false, false).expect("instantiate");
+    let mut inst = import
+        .instantiate_cs("rust-master", false, false)
+        .expect("instantiate");
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     for (k, v) in &params {
@@ -90,12 +99,24 @@ fn rust_master_matches_fmpy() {
         .unwrap();
     assert!(status.success());
     let text = std::fs::read_to_string(csv.path()).unwrap();
-    let fmpy: Vec<Vec<f64>> = text.lines().map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect()).collect();
-    assert_eq!(fmpy.len(), rust.len(), "same number of communication points");
+    let fmpy: Vec<Vec<f64>> = text
+        .lines()
+        .map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(
+        fmpy.len(),
+        rust.len(),
+        "same number of communication points"
+    );
     let mut worst: f64 = 0.0;
     for (j, name) in OUTPUTS.iter().enumerate() {
         let scale = rust.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
-        let err = rust.iter().zip(&fmpy).map(|(a, b)| (a[j] - b[j]).abs()).fold(0.0, f64::max) / scale;
+        let err = rust
+            .iter()
+            .zip(&fmpy)
+            .map(|(a, b)| (a[j] - b[j]).abs())
+            .fold(0.0, f64::max)
+            / scale;
         println!("{name}: max rel difference {err:e}");
         worst = worst.max(err);
     }
@@ -103,5 +124,8 @@ fn rust_master_matches_fmpy() {
     // The run did real work: the force oscillates around the rated tooth force.
     let f: Vec<f64> = rust.iter().map(|r| r[1]).collect();
     let mean = f.iter().sum::<f64>() / f.len() as f64;
-    assert!((mean - 79.028_661_397_354_92 / 0.032_889_241_727_506_8).abs() < 0.05 * mean, "{mean}");
+    assert!(
+        (mean - 79.028_661_397_354_92 / 0.032_889_241_727_506_8).abs() < 0.05 * mean,
+        "{mean}"
+    );
 }

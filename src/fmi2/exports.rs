@@ -733,7 +733,17 @@ mod tests {
         };
         let guid = std::ffi::CString::new(GearStage::GUID).unwrap();
         // SAFETY: valid strings and callback struct that outlive the call.
-        unsafe { fmi2Instantiate(c"t".as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) }
+        unsafe {
+            fmi2Instantiate(
+                c"t".as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+            )
+        }
     }
 
     #[test]
@@ -756,7 +766,16 @@ mod tests {
             assert_eq!(fmi2Reset(std::ptr::null_mut()), fmi2Error);
             assert_eq!(fmi2Reset(junk.as_mut_ptr() as fmi2Component), fmi2Error);
             fmi2FreeInstance(junk.as_mut_ptr() as fmi2Component);
-            assert!(fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, c"{x}".as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
+            assert!(fmi2Instantiate(
+                c"x".as_ptr(),
+                fmi2CoSimulation,
+                c"{x}".as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0
+            )
+            .is_null());
         }
         let c = instantiate();
         let mut v = [0.0f64; 1];
@@ -764,7 +783,10 @@ mod tests {
         unsafe {
             fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
             fmi2EnterInitializationMode(c);
-            assert_eq!(fmi2GetReal(c, std::ptr::null(), 1, v.as_mut_ptr()), fmi2Error);
+            assert_eq!(
+                fmi2GetReal(c, std::ptr::null(), 1, v.as_mut_ptr()),
+                fmi2Error
+            );
             fmi2FreeInstance(c);
         }
     }

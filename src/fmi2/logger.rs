@@ -79,6 +79,14 @@ impl Logger {
         let text = CString::new(msg.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
         // SAFETY: `f` is the master's logger; every pointer passed is a valid NUL-terminated
         // string that outlives the call, and the format has no conversion directives.
-        unsafe { f(self.callbacks.componentEnvironment, self.instance_name.as_ptr(), status, cat_name.as_ptr(), text.as_ptr()) }
+        unsafe {
+            f(
+                self.callbacks.componentEnvironment,
+                self.instance_name.as_ptr(),
+                status,
+                cat_name.as_ptr(),
+                text.as_ptr(),
+            )
+        }
     }
 }

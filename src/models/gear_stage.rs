@@ -105,7 +105,7 @@ mod defaults {
     /// Seed 003: `f_e = e1/L_Z = 0.1` with `e1 = 0.01 mm` gives `L_Z = 0.1 mm`, backlash `2 L_Z`.
     pub const BACKLASH: f64 = 2e-4;
     /// Seed 003: `h = d/(2 sqrt(m_red c0)) = 0.06`.
-    pub const D: f64 = 2666.153_134_378_27;
+    pub const D: f64 = 2_666.153_134_378_27;
     /// 1450 rpm.
     pub const W_REF: f64 = 151.843_644_923_506_67;
     /// Seed 004: contact ratio 1.569, `k_min/k_max = 0.5879`, scaled to the seed 003 mean.
@@ -321,7 +321,7 @@ fn build_table() -> Vec<Variable> {
         Boolean,
         0.0,
         "",
-        "start at the static equilibrium deflection under the start torques",
+        "start at the static equilibrium deflection under the start torques, teeth following the TE",
     );
     t.parameter("rtol", Real, 1e-8, "1", "solver relative tolerance");
     t.parameter("maxStep", Real, 1e-4, "s", "largest internal solver step");
@@ -868,8 +868,11 @@ impl Model for GearStage {
             let phase = sys.phase(t0, &y);
             let k0 = sys.stiffness.at(phase);
             let x_eq = f_s / k0 + b * f_s.signum() * (f_s != 0.0) as i32 as f64;
-            let (th, _) = sys.theta(t0, &y);
-            y[DELTA] = x_eq + sys.te.eval(th).0;
+            // The teeth also follow the transmission error: x' = 0, i.e. delta' = e'.
+            let (th, th_dot) = sys.theta(t0, &y);
+            let (e, de) = sys.te.eval(th);
+            y[DELTA] = x_eq + e;
+            y[DDELTA] = de * th_dot;
         }
         let mode = sys.consistent_mode(None, t0, &y);
         // Tolerances: angles, speeds and energies relative (rtol) with an absolute floor of

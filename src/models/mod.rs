@@ -152,6 +152,7 @@ pub struct TableBuilder {
 }
 
 impl TableBuilder {
+    #[allow(clippy::too_many_arguments)]
     fn push(
         &mut self,
         name: &str,
