@@ -10,7 +10,11 @@ use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let (fmu, scen, repeats) = (&args[1], &args[2], args.get(3).map_or(5, |r| r.parse().unwrap()));
+    let (fmu, scen, repeats) = (
+        &args[1],
+        &args[2],
+        args.get(3).map_or(5, |r| r.parse().unwrap()),
+    );
     let mut kv: HashMap<String, f64> = HashMap::new();
     for l in std::fs::read_to_string(scen).unwrap().lines() {
         let l = l.split('#').next().unwrap().trim();
@@ -40,7 +44,10 @@ fn main() {
         }
         inst.exit_initialization_mode().unwrap();
     };
-    let outs: Vec<u32> = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.w"].iter().map(|n| vars[*n].0).collect();
+    let outs: Vec<u32> = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.w"]
+        .iter()
+        .map(|n| vars[*n].0)
+        .collect();
     let n = (stop / step).round() as usize;
     let mut best = f64::INFINITY;
     let mut buf = vec![0.0; outs.len()];
@@ -55,7 +62,11 @@ fn main() {
         }
         let dt = t0.elapsed().as_secs_f64();
         best = best.min(dt);
-        inst.get_integer(&[vars["solver.steps"].0, vars["solver.rhsEvaluations"].0], &mut counters).unwrap();
+        inst.get_integer(
+            &[vars["solver.steps"].0, vars["solver.rhsEvaluations"].0],
+            &mut counters,
+        )
+        .unwrap();
         eprintln!("  rust master run {}/{repeats}: {dt:.4} s", r + 1);
     }
     println!("rust_sim_per_wall={}", stop / best);
@@ -70,12 +81,18 @@ fn main() {
     for _ in 0..m {
         inst.do_step(step, 0.0, true).unwrap();
     }
-    println!("zero_step_ns={}", t0.elapsed().as_secs_f64() / m as f64 * 1e9);
+    println!(
+        "zero_step_ns={}",
+        t0.elapsed().as_secs_f64() / m as f64 * 1e9
+    );
     let t0 = Instant::now();
     for _ in 0..m {
         inst.get_real(&outs, &mut buf).unwrap();
     }
-    println!("get_real4_ns={}", t0.elapsed().as_secs_f64() / m as f64 * 1e9);
+    println!(
+        "get_real4_ns={}",
+        t0.elapsed().as_secs_f64() / m as f64 * 1e9
+    );
     // A step inside the last internal step (dense output only).
     let t0 = Instant::now();
     let mut t = step;
@@ -84,5 +101,8 @@ fn main() {
         inst.do_step(t, h, true).unwrap();
         t += h;
     }
-    println!("dense_step_ns={}", t0.elapsed().as_secs_f64() / m as f64 * 1e9);
+    println!(
+        "dense_step_ns={}",
+        t0.elapsed().as_secs_f64() / m as f64 * 1e9
+    );
 }

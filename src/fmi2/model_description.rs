@@ -194,6 +194,8 @@ pub fn variability(v: Variability) -> &'static str {
 
 /// modelDescription of every model, by name.
 pub fn all() -> Vec<(&'static str, String)> {
-    use crate::models::gear_stage::GearStage;
-    vec![(GearStage::NAME, model_description::<GearStage>())]
+    super::registry::MODELS
+        .iter()
+        .map(|e| (e.name, (e.xml)()))
+        .collect()
 }

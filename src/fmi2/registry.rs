@@ -1,19 +1,39 @@
 //! The models this shared library serves, chosen by GUID in `fmi2Instantiate`.
-//! Adding an FMU: one line here, one model file, one XML.
+//! Adding an FMU: its model file, one line in [`MODELS`], and its XML
+//! (`cargo run --bin write-model-descriptions`).
 use super::instance::{FmuInstance, Instance};
 use super::logger::Logger;
+use super::model_description::model_description;
 use crate::models::gear_stage::GearStage;
 use crate::models::Model;
 
-/// `(name, guid)` of every model.
-pub fn models() -> Vec<(&'static str, &'static str)> {
-    vec![(GearStage::NAME, GearStage::GUID)]
+/// One model as the FMI layer sees it.
+pub struct Entry {
+    pub name: &'static str,
+    pub guid: &'static str,
+    pub make: fn(Logger) -> Box<dyn FmuInstance>,
+    pub xml: fn() -> String,
 }
+
+const fn entry<M: Model>() -> Entry {
+    fn make<M: Model>(logger: Logger) -> Box<dyn FmuInstance> {
+        Box::new(Instance::<M>::new(logger))
+    }
+    Entry {
+        name: M::NAME,
+        guid: M::GUID,
+        make: make::<M>,
+        xml: model_description::<M>,
+    }
+}
+
+/// Every model.
+pub const MODELS: &[Entry] = &[entry::<GearStage>()];
 
 /// A new instance of the model with this GUID; the logger back if there is none.
 pub fn instantiate(guid: &str, logger: Logger) -> Result<Box<dyn FmuInstance>, Logger> {
-    match guid {
-        g if g == GearStage::GUID => Ok(Box::new(Instance::<GearStage>::new(logger))),
-        _ => Err(logger),
+    match MODELS.iter().find(|e| e.guid == guid) {
+        Some(e) => Ok((e.make)(logger)),
+        None => Err(logger),
     }
 }
