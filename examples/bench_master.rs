@@ -2,10 +2,10 @@
 //! (Rust master) and prints `key=value` lines.
 //!
 //! cargo run --release --example bench_master -- dist/GearStage.fmu tests/scenarios/seed003_rated.txt REPEATS
+#[path = "../tests/common/master.rs"]
+mod master;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
-use std::collections::HashMap;
 use std::time::Instant;
 
 fn main() {
@@ -15,35 +15,10 @@ fn main() {
         &args[2],
         args.get(3).map_or(5, |r| r.parse().unwrap()),
     );
-    let mut kv: HashMap<String, f64> = HashMap::new();
-    for l in std::fs::read_to_string(scen).unwrap().lines() {
-        let l = l.split('#').next().unwrap().trim();
-        if let Some((k, v)) = l.split_once('=') {
-            kv.insert(k.trim().into(), v.trim().parse().unwrap());
-        }
-    }
-    let (stop, step) = (kv.remove("stop_time").unwrap(), kv.remove("step").unwrap());
+    let (stop, step, params) = master::scenario(scen);
     let import: Fmi2Import = fmi::import::from_path(fmu).unwrap();
-    let vars: HashMap<String, (u32, String)> = import
-        .model_description()
-        .get_model_variables()
-        .map(|v| (v.name.clone(), (v.value_reference, format!("{:?}", v.elem))))
-        .collect();
-    let start = |inst: &mut fmi::fmi2::instance::InstanceCS| {
-        inst.setup_experiment(None, 0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        for (k, v) in &kv {
-            let (vr, kind) = &vars[k];
-            if kind.starts_with("Boolean") {
-                inst.set_boolean(&[*vr], &[(*v != 0.0) as i32]).unwrap();
-            } else if kind.starts_with("Integer") || kind.starts_with("Enumeration") {
-                inst.set_integer(&[*vr], &[*v as i32]).unwrap();
-            } else {
-                inst.set_real(&[*vr], &[*v]).unwrap();
-            }
-        }
-        inst.exit_initialization_mode().unwrap();
-    };
+    let vars = master::variables(&import);
+    let start = |inst: &mut fmi::fmi2::instance::InstanceCS| master::start(inst, &vars, &params);
     let outs: Vec<u32> = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.w"]
         .iter()
         .map(|n| vars[*n].0)

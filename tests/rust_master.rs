@@ -1,34 +1,14 @@
 //! Loads dist/GearStage.fmu with the `fmi` crate (a Rust master) and checks that it gives
 //! the same numbers as fmpy on the same scenario (issue 2, point 7).
+mod common;
+use common::master;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
-use std::collections::HashMap;
 use std::path::PathBuf;
 use std::process::Command;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scenario(name: &str) -> (f64, f64, Vec<(String, f64)>) {
-    let text = std::fs::read_to_string(root().join(format!("tests/scenarios/{name}.txt"))).unwrap();
-    let mut kv: Vec<(String, f64)> = text
-        .lines()
-        .map(|l| l.split('#').next().unwrap().trim())
-        .filter(|l| !l.is_empty())
-        .map(|l| {
-            let (k, v) = l.split_once('=').unwrap();
-            (k.trim().to_string(), v.trim().parse().unwrap())
-        })
-        .collect();
-    let take = |kv: &mut Vec<(String, f64)>, k: &str| {
-        let i = kv.iter().position(|(n, _)| n == k).unwrap();
-        kv.remove(i).1
-    };
-    let stop = take(&mut kv, "stop_time");
-    let step = take(&mut kv, "step");
-    (stop, step, kv)
 }
 
 const OUTPUTS: [&str; 6] = [
@@ -42,28 +22,13 @@ const OUTPUTS: [&str; 6] = [
 
 fn run_rust_master(fmu: &PathBuf, name: &str) -> Vec<Vec<f64>> {
     let import: Fmi2Import = fmi::import::from_path(fmu).expect("load FMU");
-    let md = import.model_description();
-    let vars: HashMap<String, (u32, String)> = md
-        .get_model_variables()
-        .map(|v| (v.name.clone(), (v.value_reference, format!("{:?}", v.elem))))
-        .collect();
-    let (stop, step, params) = scenario(name);
+    let vars = master::variables(&import);
+    let path = root().join(format!("tests/scenarios/{name}.txt"));
+    let (stop, step, params) = master::scenario(path.to_str().unwrap());
     let mut inst = import
         .instantiate_cs("rust-master", false, false)
         .expect("instantiate");
-    inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.enter_initialization_mode().unwrap();
-    for (k, v) in &params {
-        let (vr, kind) = &vars[k];
-        if kind.starts_with("Boolean") {
-            inst.set_boolean(&[*vr], &[(*v != 0.0) as i32]).unwrap();
-        } else if kind.starts_with("Integer") || kind.starts_with("Enumeration") {
-            inst.set_integer(&[*vr], &[*v as i32]).unwrap();
-        } else {
-            inst.set_real(&[*vr], &[*v]).unwrap();
-        }
-    }
-    inst.exit_initialization_mode().unwrap();
+    master::start(&mut inst, &vars, &params);
     let vrs: Vec<u32> = OUTPUTS.iter().map(|n| vars[*n].0).collect();
     let n = (stop / step).round() as usize;
     let mut rows = Vec::with_capacity(n + 1);
