@@ -70,6 +70,17 @@ pub fn guard(
     if inst.logger().enabled(Category::All) {
         inst.logger().log(fmi2OK, Category::All, api);
     }
+    let status = run_guarded(comp, api, f);
+    let _ = catch_unwind(AssertUnwindSafe(|| comp.inst.logger().trace(api, status)));
+    status
+}
+
+fn run_guarded(
+    comp: &mut Component,
+    api: &str,
+    f: impl FnOnce(&mut dyn FmuInstance) -> Result<fmi2Status, String>,
+) -> fmi2Status {
+    let inst = &mut *comp.inst;
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
         Ok(Ok(s)) => s,
         Ok(Err(msg)) => {
@@ -183,11 +194,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         let guid = guid.unwrap_or_default();
         match registry::instantiate(&guid, logger) {
-            Ok(inst) => Box::into_raw(Box::new(Component {
-                magic: INSTANCE_MAGIC,
-                fatal: false,
-                inst,
-            })) as fmi2Component,
+            Ok(mut inst) => {
+                inst.logger().trace("fmi2Instantiate", fmi2OK);
+                Box::into_raw(Box::new(Component {
+                    magic: INSTANCE_MAGIC,
+                    fatal: false,
+                    inst,
+                })) as fmi2Component
+            }
             Err(logger) => {
                 logger.log(
                     fmi2Error,
@@ -213,6 +227,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
             if (*comp).magic != INSTANCE_MAGIC {
                 return;
             }
+            (*comp).inst.logger().trace("fmi2FreeInstance", fmi2OK);
             (*comp).magic = 0;
             drop(Box::from_raw(comp));
         }

@@ -29,7 +29,14 @@ pub struct Logger {
     instance_name: CString,
     logging_on: bool,
     enabled: [bool; 4],
+    /// Call trace: with the environment variable `GEARFMU_CALL_LOG` set to a file path, every
+    /// FMI call of this instance is appended there as `instance<TAB>function<TAB>status`, to
+    /// record the call sequence of any master without touching the master.
+    trace: Option<std::fs::File>,
 }
+
+/// Environment variable naming the call-trace file.
+pub const CALL_LOG_ENV: &str = "GEARFMU_CALL_LOG";
 
 impl Logger {
     pub fn new(callbacks: fmi2CallbackFunctions, instance_name: &str, logging_on: bool) -> Self {
@@ -39,6 +46,22 @@ impl Logger {
             instance_name: CString::new(clean).unwrap_or_default(),
             logging_on,
             enabled: [true; 4],
+            trace: std::env::var_os(CALL_LOG_ENV).and_then(|p| {
+                std::fs::OpenOptions::new()
+                    .create(true)
+                    .append(true)
+                    .open(p)
+                    .ok()
+            }),
+        }
+    }
+
+    /// Appends one call to the call trace, if there is one.
+    pub fn trace(&mut self, api: &str, status: fmi2Status) {
+        if let Some(f) = self.trace.as_mut() {
+            use std::io::Write;
+            let name = self.instance_name.to_string_lossy();
+            let _ = f.write_all(format!("{name}\t{api}\t{status}\n").as_bytes());
         }
     }
 

@@ -373,3 +373,47 @@ def test_debug_logging_categories(hx):
         s.setDebugLogging(True, ["noSuchCategory"])
     assert "unknown log category" in hx.last_error()
     s.freeInstance()
+
+
+def test_variable_communication_step(hx):
+    # Steps of varying size (1e-7 s to 7e-3 s) land on the same trajectory as uniform steps.
+    rng = np.random.default_rng(7)
+    sizes = np.concatenate([rng.choice([1e-7, 3e-6, 1e-4, 7e-3], size=40), [0.0]])
+    s = hx.start(LOADED, "var")
+    t = 0.0
+    for h in sizes:
+        s.doStep(t, float(h))
+        t += float(h)
+    got = s.getReal([hx.vr[k] for k in OUT])
+    u = hx.start(LOADED, "uniform")
+    u.doStep(0.0, t)
+    ref = u.getReal([hx.vr[k] for k in OUT])
+    assert np.allclose(got, ref, rtol=1e-12, atol=0)
+    s.freeInstance()
+    u.freeInstance()
+
+
+def test_master_rejects_and_repeats_a_step(hx):
+    # A master with step-size control: save, try 2e-3 s, reject, restore, redo as 2 x 1e-3 s
+    # with a new input; the result equals a run that never tried the rejected step.
+    vr = hx.vr
+    s = hx.start(LOADED, "reject")
+    s.doStep(0.0, 1e-3)
+    saved = s.getFMUstate()
+    s.setReal([vr["flange_a.tau"]], [LOADED["flange_a.tau"] * 1.5])
+    s.doStep(1e-3, 2e-3)  # rejected by the master
+    s.setFMUstate(saved)
+    assert s.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(1e-3, abs=0)
+    s.setReal([vr["flange_a.tau"]], [LOADED["flange_a.tau"] * 1.2])
+    s.doStep(1e-3, 1e-3)
+    s.doStep(2e-3, 1e-3)
+    got = s.getReal([vr[k] for k in OUT])
+    f = hx.start(LOADED, "never-rejected")
+    f.doStep(0.0, 1e-3)
+    f.setReal([vr["flange_a.tau"]], [LOADED["flange_a.tau"] * 1.2])
+    f.doStep(1e-3, 1e-3)
+    f.doStep(2e-3, 1e-3)
+    assert got == f.getReal([vr[k] for k in OUT])
+    s.freeFMUstate(saved)
+    s.freeInstance()
+    f.freeInstance()

@@ -1,0 +1,239 @@
+"""The FMI masters of the cross-master matrix, each running the same scenario on one FMU and
+returning the outputs at every communication point. Each run records the FMU's call
+sequence through the GEARFMU_CALL_LOG trace of the FMI layer."""
+import contextlib
+import os
+import pathlib
+import subprocess
+import tempfile
+import zipfile
+
+import fmpy
+import numpy as np
+from conftest import ROOT, read_scenario
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+# Scenario per FMU of dist/ (an FMU without one fails the matrix test).
+SCENARIOS = {"GearStage": "seed003_rated"}
+INPUT_SUFFIX = ".tau"
+
+
+@contextlib.contextmanager
+def call_log():
+    """Sets GEARFMU_CALL_LOG for FMUs instantiated inside; yields the list of calls after."""
+    fd, path = tempfile.mkstemp(suffix=".calls")
+    os.close(fd)
+    old = os.environ.get("GEARFMU_CALL_LOG")
+    os.environ["GEARFMU_CALL_LOG"] = path
+    calls = []
+    try:
+        yield calls
+    finally:
+        if old is None:
+            del os.environ["GEARFMU_CALL_LOG"]
+        else:
+            os.environ["GEARFMU_CALL_LOG"] = old
+        calls.extend(line.split("\t") for line in pathlib.Path(path).read_text().splitlines())
+        os.unlink(path)
+
+
+def split(sv, md):
+    """Scenario start values -> (parameters, inputs)."""
+    causality = {v.name: v.causality for v in md.modelVariables}
+    params = {k: v for k, v in sv.items() if causality[k] != "input"}
+    inputs = {k: v for k, v in sv.items() if causality[k] == "input"}
+    return params, inputs
+
+
+def setter(slave, md):
+    vars_ = {v.name: v for v in md.modelVariables}
+
+    def set_(name, value):
+        v = vars_[name]
+        if v.type == "Boolean":
+            slave.setBoolean([v.valueReference], [bool(value)])
+        elif v.type in ("Integer", "Enumeration"):
+            slave.setInteger([v.valueReference], [int(value)])
+        else:
+            slave.setReal([v.valueReference], [float(value)])
+
+    return set_
+
+
+# Every runner returns the outputs at t = step, 2*step, ..., stop (one row each).
+
+
+def run_fmpy_simulate(fmu, scenario, names):
+    stop, step, sv = read_scenario(scenario)
+    r = fmpy.simulate_fmu(fmu, stop_time=stop, output_interval=step, step_size=step, start_values=sv, output=names)
+    return np.column_stack([r[n] for n in names])[1:]
+
+
+def run_fmpy_slave(fmu, scenario, names):
+    """Hand-written loop on fmpy's FMU2Slave: inputs set before fmi2EnterInitializationMode,
+    outputs read in initialization mode, then a fixed-step loop."""
+    stop, step, sv = read_scenario(scenario)
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    params, inputs = split(sv, md)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="fmpy-slave")
+    s.instantiate()
+    set_ = setter(s, md)
+    s.setupExperiment(startTime=0.0, stopTime=stop)
+    for k, v in inputs.items():
+        set_(k, v)
+    s.enterInitializationMode()
+    for k, v in params.items():
+        set_(k, v)
+    in_init = s.getReal([vr[n] for n in names])  # fmi2GetReal in initialization mode
+    s.exitInitializationMode()
+    assert s.getReal([vr[n] for n in names]) == in_init, "outputs read in initialization mode must equal those after it"
+    rows = []
+    n = int(round(stop / step))
+    for i in range(n):
+        s.doStep(i * step, step)
+        rows.append(s.getReal([vr[n] for n in names]))
+    s.terminate()
+    s.freeInstance()
+    return np.array(rows)
+
+
+def run_libcosim(fmu, scenario, names):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    stop, step, sv = read_scenario(scenario)
+    md = read_model_description(fmu)
+    vars_ = {v.name: v for v in md.modelVariables}
+    ex = CosimExecution.from_step_size(step_size=int(round(step * 1e9)))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    idx = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu), instance_name="libcosim"))
+    initial_values(ex, idx, vars_, sv)
+    vrs = [vars_[n].valueReference for n in names]
+    rows = []
+    for _ in range(int(round(stop / step))):
+        assert ex.step(), "libcosim step failed"
+        rows.append(obs.last_real_values(idx, vrs))
+    return np.array(rows)
+
+
+def initial_values(ex, idx, vars_, sv):
+    for k, v in sv.items():
+        var = vars_[k]
+        if var.type == "Boolean":
+            ex.boolean_initial_value(idx, var.valueReference, bool(v))
+        elif var.type in ("Integer", "Enumeration"):
+            ex.integer_initial_value(idx, var.valueReference, int(v))
+        else:
+            ex.real_initial_value(idx, var.valueReference, float(v))
+
+
+def build_container(fmus, name, step, start_values, links=(), outdir=None):
+    """An FMU container (fmu-manipulation-toolbox) of `fmus` with parameters baked in as
+    start values; unconnected inputs and outputs are exposed under their own names."""
+    from fmu_manipulation_toolbox.container import FMUContainer
+
+    outdir = pathlib.Path(outdir or tempfile.mkdtemp(prefix="container-"))
+    for f in fmus:
+        target = outdir / pathlib.Path(f).name
+        if not target.exists():
+            target.write_bytes(pathlib.Path(f).read_bytes())
+    c = FMUContainer(name, outdir, fmi_version=2)
+    for f in fmus:
+        c.get_fmu(pathlib.Path(f).name)
+    for fmu_name, port, value in start_values:
+        c.add_start_value(fmu_name, port, str(value))
+    for link in links:
+        c.add_link(*link)
+    c.add_implicit_rule(auto_input=True, auto_output=True, auto_link=False)
+    c.make_fmu(f"{name}.fmu", step_size=step)
+    return outdir / f"{name}.fmu"
+
+
+def run_container(fmu, scenario, names):
+    stop, step, sv = read_scenario(scenario)
+    md = read_model_description(fmu)
+    params, inputs = split(sv, md)
+    base = pathlib.Path(fmu).name
+    cont = build_container([fmu], "Container" + md.modelName, step, [(base, k, int(v) if isinstance(v, bool) else v) for k, v in params.items()])
+    r = fmpy.simulate_fmu(str(cont), stop_time=stop, output_interval=step, step_size=step, start_values=inputs, output=names)
+    return np.column_stack([r[n] for n in names])[1:]
+
+
+def run_fmi_crate(fmu, scenario, names):
+    with tempfile.NamedTemporaryFile(suffix=".csv") as out:
+        subprocess.run(
+            ["cargo", "run", "--quiet", "--release", "--example", "fmi_crate_run", "--", str(fmu),
+             str(ROOT / "tests" / "scenarios" / f"{scenario}.txt"), out.name, *names],
+            cwd=ROOT, check=True, env=dict(os.environ),
+        )
+        data = np.loadtxt(out.name, delimiter=",", ndmin=2)
+    return data[1:, 1:]
+
+
+MASTERS = {
+    "fmpy simulate_fmu": (run_fmpy_simulate, "fmpy's fixed-step CS driver; inputs from start values"),
+    "fmpy FMU2Slave": (run_fmpy_slave, "hand loop: inputs before EnterInitializationMode, GetReal in init mode"),
+    "libcosim CosimExecution": (run_libcosim, "fixed-step algorithm (libcosimpy), initial values via the execution"),
+    "FMU container in fmpy": (run_container, "fmu-manipulation-toolbox container (fixed step) run by fmpy"),
+    "fmi crate (Rust)": (run_fmi_crate, "fmi 0.8 Rust master, fixed step"),
+}
+
+
+def write_ssp(path, components, connections, step, stop):
+    """A minimal SSP (SystemStructure.ssd + resources/*.fmu): `components` maps element
+    name -> (fmu path, [(connector, kind)])."""
+    ssd = ['<?xml version="1.0" encoding="UTF-8"?>',
+           '<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
+           'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="gearfmu">',
+           '  <ssd:System name="drivetrain">', "    <ssd:Elements>"]
+    for name, (fmu, connectors) in components.items():
+        ssd.append(f'      <ssd:Component name="{name}" type="application/x-fmu-sharedlibrary" source="resources/{pathlib.Path(fmu).name}">')
+        ssd.append("        <ssd:Connectors>")
+        for conn, kind in connectors:
+            ssd.append(f'          <ssd:Connector name="{conn}" kind="{kind}"><ssc:Real/></ssd:Connector>')
+        ssd.append("        </ssd:Connectors>")
+        ssd.append("      </ssd:Component>")
+    ssd.append("    </ssd:Elements>")
+    ssd.append("    <ssd:Connections>")
+    for a, ac, b, bc in connections:
+        ssd.append(f'      <ssd:Connection startElement="{a}" startConnector="{ac}" endElement="{b}" endConnector="{bc}"/>')
+    ssd += ["    </ssd:Connections>", "  </ssd:System>",
+            f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{stop}"/>', "</ssd:SystemStructureDescription>"]
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("SystemStructure.ssd", "\n".join(ssd) + "\n")
+        for name, (fmu, _) in components.items():
+            z.write(fmu, f"resources/{pathlib.Path(fmu).name}")
+    return path
+
+
+def call_features(calls):
+    """What a call sequence does that the standard allows and a master may or may not do."""
+    names = [c[1] for c in calls if len(c) > 1]
+    feats = []
+    if "fmi2EnterInitializationMode" in names:
+        i = names.index("fmi2EnterInitializationMode")
+        if any(n.startswith("fmi2Set") for n in names[:i]):
+            feats.append("sets values before EnterInitializationMode")
+        j = names.index("fmi2ExitInitializationMode") if "fmi2ExitInitializationMode" in names else len(names)
+        if any(n.startswith("fmi2Get") for n in names[i:j]):
+            feats.append("reads outputs in initialization mode")
+    for n, label in (("fmi2SetDebugLogging", "switches debug logging"), ("fmi2Reset", "resets"), ("fmi2Terminate", "terminates"), ("fmi2FreeInstance", "frees")):
+        if n in names:
+            feats.append(label)
+    return feats
+
+
+def compress_calls(calls):
+    """Call names with runs of the same call folded: ['fmi2DoStep x1000', ...]."""
+    out = []
+    for c in calls:
+        name = c[1] if len(c) > 1 else c[0]
+        if out and out[-1][0] == name:
+            out[-1][1] += 1
+        else:
+            out.append([name, 1])
+    return [f"{n} x{k}" if k > 1 else n for n, k in out]

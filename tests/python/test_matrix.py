@@ -1,0 +1,77 @@
+"""Cross-master matrix (issue 3): every FMU of dist/ through every master on the same
+scenario, compared with fmpy.simulate_fmu; fmutool -check on every FMU. Writes
+out/compatibility.md (master x FMU: runs / agrees / notes) and out/call-sequences/*.txt."""
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import ROOT
+from masters import MASTERS, SCENARIOS, call_features, call_log, compress_calls, run_fmpy_simulate
+
+DIST = sorted((ROOT / "dist").glob("*.fmu"))
+OUTPUTS = ["flange_a.phi", "flange_b.phi", "flange_a.w", "flange_b.w", "mesh.delta", "mesh.force", "mesh.k", "energy.stored"]
+TOL = 1e-9
+RESULTS = {}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def write_table():
+    yield
+    out = ROOT / "out"
+    out.mkdir(exist_ok=True)
+    lines = [
+        "# Cross-master compatibility matrix",
+        "",
+        "Written by `tests/python/test_matrix.py` (part of `scripts/test`). Each FMU of `dist/` runs its",
+        "scenario (GearStage: `tests/scenarios/seed003_rated.txt`, the seed 003 gear at rated load with",
+        "TE and backlash, 0.1 s at a communication step of 1e-4 s) in each master; the outputs",
+        f"{', '.join(OUTPUTS)} at every communication point are compared with `fmpy.simulate_fmu`",
+        f"(max |difference| / max |value|, limit {TOL:g}). Call sequences: `out/call-sequences/`.",
+        "",
+        "| master | FMU | runs | agrees | max rel. difference | notes |",
+        "|---|---|---|---|---|---|",
+    ]
+    for (master, fmu), (runs, err, note) in sorted(RESULTS.items()):
+        agrees = "yes" if runs and err <= TOL else "no"
+        lines.append(f"| {master} | {fmu} | {'yes' if runs else 'no'} | {agrees} | {err:.1e} | {note} |")
+    (out / "compatibility.md").write_text("\n".join(lines) + "\n")
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_every_fmu_has_a_scenario(fmu):
+    assert fmu.stem in SCENARIOS, f"add a matrix scenario for {fmu.stem} in tests/python/masters.py"
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+@pytest.mark.parametrize("master", list(MASTERS))
+def test_master_agrees_with_fmpy(master, fmu):
+    run, note = MASTERS[master]
+    scenario = SCENARIOS[fmu.stem]
+    ref = run_fmpy_simulate(str(fmu), scenario, OUTPUTS)
+    RESULTS[(master, fmu.stem)] = (False, float("nan"), note)
+    with call_log() as calls:
+        got = run(str(fmu), scenario, OUTPUTS)
+    assert got.shape == ref.shape, f"{got.shape} vs {ref.shape}"
+    err = max(float(np.max(np.abs(got[:, j] - ref[:, j])) / np.max(np.abs(ref[:, j]))) for j in range(len(OUTPUTS)))
+    seq = compress_calls(calls)
+    folder = ROOT / "out" / "call-sequences"
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"{master.replace(' ', '_').replace('(', '').replace(')', '')}-{fmu.stem}.txt").write_text("\n".join(seq) + "\n")
+    feats = call_features(calls)
+    if master != "fmpy simulate_fmu" and err > 0:
+        feats.append("ulp-level difference: masters round the communication times differently (t_c + h vs (i+1)*h)")
+    RESULTS[(master, fmu.stem)] = (True, err, note + "; " + ", ".join(feats))
+    assert any("fmi2DoStep" in c for c in seq), "the master really stepped our FMU"
+    assert err <= TOL
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_fmutool_check(fmu):
+    exe = str(pathlib.Path(sys.executable).with_name("fmutool"))
+    out = subprocess.run([exe, "-input", str(fmu), "-check"], capture_output=True, text=True, check=True)
+    text = out.stdout + out.stderr
+    assert "seems to be compliant with FMI-2.0" in text, text
+    assert "No semantic error" in text, text
+    RESULTS[("fmutool -check", fmu.stem)] = (True, 0.0, "XSD conformity and semantic checks: no error")
