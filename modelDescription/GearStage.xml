@@ -15,22 +15,6 @@
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="GearFMU.StiffnessModel">
-      <Enumeration>
-        <Item name="constant" value="1" description="constant mesh.k_mean"/>
-        <Item name="fourier" value="2" description="Fourier series in the mesh phase"/>
-        <Item name="rectangular" value="3" description="single/double tooth contact from mesh.contactRatio"/>
-        <Item name="trapezoidal" value="4" description="rectangular with linear ramps of mesh.rampFraction"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="GearFMU.Excitation">
-      <Enumeration>
-        <Item name="angle" value="1" description="phase follows the pinion angle phi_a"/>
-        <Item name="time" value="2" description="phi_a replaced by w_ref*t in every excitation"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
     <Category name="logStatusWarning" description="messages returned with fmi2Warning"/>
@@ -160,8 +144,8 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="excitation" valueReference="30" description="1 angle-driven, 2 time-driven (phi_a -&gt; w_ref*t)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="GearFMU.Excitation" start="1"/>
+    <ScalarVariable name="excitation" valueReference="30" description="mesh excitation: 1 angle-driven (phase follows phi_a), 2 time-driven (phi_a -&gt; w_ref*t)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="w_ref" valueReference="31" description="reference pinion speed of the time-driven excitation" causality="parameter" variability="fixed" initial="exact">
@@ -172,8 +156,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="mesh.stiffnessModel" valueReference="33" description="1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="GearFMU.StiffnessModel" start="2"/>
+    <ScalarVariable name="mesh.stiffnessModel" valueReference="33" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="2"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="mesh.k_mean" valueReference="34" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">

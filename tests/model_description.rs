@@ -23,7 +23,6 @@ struct Parsed {
     outputs: Vec<HashMap<String, String>>,
     initial_unknowns: Vec<HashMap<String, String>>,
     categories: Vec<String>,
-    enum_items: HashMap<String, Vec<(String, i32)>>,
 }
 
 fn attrs(e: &quick_xml::events::BytesStart) -> HashMap<String, String> {
@@ -42,7 +41,6 @@ fn parse(xml: &str) -> Parsed {
     let mut r = Reader::from_str(xml);
     let mut p = Parsed::default();
     let mut section = String::new();
-    let mut current_enum = String::new();
     loop {
         match r.read_event().unwrap() {
             Event::Eof => break,
@@ -56,19 +54,11 @@ fn parse(xml: &str) -> Parsed {
                         attrs: a,
                         ..Default::default()
                     }),
-                    "Real" | "Integer" | "Boolean" | "Enumeration"
-                        if section == "ModelVariables" =>
-                    {
+                    "Real" | "Integer" | "Boolean" if section == "ModelVariables" => {
                         let v = p.vars.last_mut().unwrap();
                         v.elem = name;
                         v.elem_attrs = a;
                     }
-                    "SimpleType" => current_enum = a["name"].clone(),
-                    "Item" => p
-                        .enum_items
-                        .entry(current_enum.clone())
-                        .or_default()
-                        .push((a["name"].clone(), a["value"].parse().unwrap())),
                     "Category" => p.categories.push(a["name"].clone()),
                     "Outputs" | "InitialUnknowns" | "ModelVariables" => section = name,
                     "Unknown" if section == "Outputs" => p.outputs.push(a),
@@ -131,17 +121,6 @@ fn check_model<M: Model>() {
             Kind::Real => ("Real", v.start.map(real)),
             Kind::Integer => ("Integer", v.start.map(|s| (s as i64).to_string())),
             Kind::Boolean => ("Boolean", v.start.map(|s| (s != 0.0).to_string())),
-            Kind::Enumeration(t) => {
-                assert_eq!(x.elem_attrs["declaredType"], t, "{}", v.name);
-                let items = &p.enum_items[t];
-                let s = v.start.unwrap() as i32;
-                assert!(
-                    items.iter().any(|(_, val)| *val == s),
-                    "start of {} not an item",
-                    v.name
-                );
-                ("Enumeration", v.start.map(|s| (s as i64).to_string()))
-            }
         };
         assert_eq!(x.elem, elem, "{}", v.name);
         assert_eq!(
@@ -163,6 +142,22 @@ fn check_model<M: Model>() {
         }
         if v.causality == Causality::Parameter {
             assert_eq!(x.attrs["initial"], "exact");
+        }
+        if !v.choices.is_empty() {
+            let lo = v.choices.iter().map(|c| c.0).min().unwrap().to_string();
+            let hi = v.choices.iter().map(|c| c.0).max().unwrap().to_string();
+            assert_eq!(
+                (&x.elem_attrs["min"], &x.elem_attrs["max"]),
+                (&lo, &hi),
+                "{}",
+                v.name
+            );
+            let s = v.start.unwrap() as i32;
+            assert!(
+                v.choices.iter().any(|c| c.0 == s),
+                "start of {} is a choice",
+                v.name
+            );
         }
     }
     // ModelStructure: every output, in order, with exactly its direct input dependencies.

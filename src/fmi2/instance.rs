@@ -134,10 +134,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn check_kind(v: &crate::models::Variable, want: &[Kind], api: &str) -> CallResult {
-        let ok = want.iter().any(|w| match (w, v.kind) {
-            (Kind::Enumeration(_), Kind::Enumeration(_)) => true,
-            (a, b) => *a == b,
-        });
+        let ok = want.contains(&v.kind);
         if ok {
             Ok(())
         } else {
@@ -222,23 +219,17 @@ impl<M: Model> Instance<M> {
                     if v.variability == Variability::Fixed && self.core.phase == Phase::StepMode {
                         return Err(format!("{api}: '{}' is a fixed parameter and cannot be set after initialization", v.name));
                     }
-                    if let Kind::Enumeration(ty) = v.kind {
-                        let e = M::enumerations()
+                    if !v.choices.is_empty() && !v.choices.iter().any(|c| c.0 as f64 == x) {
+                        let allowed: Vec<String> = v
+                            .choices
                             .iter()
-                            .find(|e| e.name == ty)
-                            .expect("declared enumeration");
-                        if !e.items.iter().any(|it| it.1 as f64 == x) {
-                            let allowed: Vec<String> = e
-                                .items
-                                .iter()
-                                .map(|it| format!("{}={}", it.1, it.0))
-                                .collect();
-                            return Err(format!(
-                                "{api}: '{}' = {x} is not one of {}",
-                                v.name,
-                                allowed.join(", ")
-                            ));
-                        }
+                            .map(|(n, d)| format!("{n} ({d})"))
+                            .collect();
+                        return Err(format!(
+                            "{api}: '{}' = {x} is not one of {}",
+                            v.name,
+                            allowed.join(", ")
+                        ));
                     }
                     self.core.values[r as usize] = x;
                 }
@@ -351,12 +342,7 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn get_integer(&self, vr: &[u32], out: &mut [i32]) -> CallResult {
         let mut tmp = vec![0.0; vr.len()];
-        self.get_values(
-            vr,
-            &mut tmp,
-            &[Kind::Integer, Kind::Enumeration("")],
-            "fmi2GetInteger",
-        )?;
+        self.get_values(vr, &mut tmp, &[Kind::Integer], "fmi2GetInteger")?;
         for (o, t) in out.iter_mut().zip(tmp) {
             *o = t as i32;
         }
@@ -378,12 +364,7 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> CallResult {
         let v: Vec<f64> = values.iter().map(|&x| x as f64).collect();
-        self.set_values(
-            vr,
-            &v,
-            &[Kind::Integer, Kind::Enumeration("")],
-            "fmi2SetInteger",
-        )
+        self.set_values(vr, &v, &[Kind::Integer], "fmi2SetInteger")
     }
 
     fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> CallResult {

@@ -77,26 +77,6 @@ pub fn model_description<M: Model>() -> String {
         s.push_str("/></Unit>\n");
     }
     s.push_str("  </UnitDefinitions>\n");
-    if !M::enumerations().is_empty() {
-        s.push_str("  <TypeDefinitions>\n");
-        for e in M::enumerations() {
-            let _ = writeln!(
-                s,
-                "    <SimpleType name=\"{}\">\n      <Enumeration>",
-                escape(e.name)
-            );
-            for (n, v, d) in e.items {
-                let _ = writeln!(
-                    s,
-                    "        <Item name=\"{}\" value=\"{v}\" description=\"{}\"/>",
-                    escape(*n),
-                    escape(*d)
-                );
-            }
-            s.push_str("      </Enumeration>\n    </SimpleType>\n");
-        }
-        s.push_str("  </TypeDefinitions>\n");
-    }
     s.push_str("  <LogCategories>\n");
     for (n, d) in CATEGORIES {
         let _ = writeln!(
@@ -122,7 +102,7 @@ pub fn model_description<M: Model>() -> String {
         s.push_str(">\n      <");
         let start = v.start.map(|x| match v.kind {
             Kind::Real => real(x),
-            Kind::Integer | Kind::Enumeration(_) => format!("{}", x as i64),
+            Kind::Integer => format!("{}", x as i64),
             Kind::Boolean => (if x != 0.0 { "true" } else { "false" }).to_string(),
         });
         match v.kind {
@@ -132,12 +112,17 @@ pub fn model_description<M: Model>() -> String {
                     attr(&mut s, "unit", v.unit);
                 }
             }
-            Kind::Integer => s.push_str("Integer"),
-            Kind::Boolean => s.push_str("Boolean"),
-            Kind::Enumeration(t) => {
-                s.push_str("Enumeration");
-                attr(&mut s, "declaredType", t);
+            Kind::Integer => {
+                s.push_str("Integer");
+                if let (Some(lo), Some(hi)) = (
+                    v.choices.iter().map(|c| c.0).min(),
+                    v.choices.iter().map(|c| c.0).max(),
+                ) {
+                    attr(&mut s, "min", &lo.to_string());
+                    attr(&mut s, "max", &hi.to_string());
+                }
             }
+            Kind::Boolean => s.push_str("Boolean"),
         }
         if let Some(st) = start {
             attr(&mut s, "start", &st);

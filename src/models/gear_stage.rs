@@ -18,7 +18,7 @@
 //! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
-use super::{Enumeration, InputSignal, Kind, Model, ModelError, TableBuilder, Variable};
+use super::{InputSignal, Kind, Model, ModelError, TableBuilder, Variable};
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
@@ -114,31 +114,17 @@ mod defaults {
     pub const K_MIN: f64 = 3.595_806_537_790_273_4e8;
 }
 
-static ENUMS: [Enumeration; 2] = [
-    Enumeration {
-        name: "GearFMU.StiffnessModel",
-        items: &[
-            ("constant", 1, "constant mesh.k_mean"),
-            ("fourier", 2, "Fourier series in the mesh phase"),
-            (
-                "rectangular",
-                3,
-                "single/double tooth contact from mesh.contactRatio",
-            ),
-            (
-                "trapezoidal",
-                4,
-                "rectangular with linear ramps of mesh.rampFraction",
-            ),
-        ],
-    },
-    Enumeration {
-        name: "GearFMU.Excitation",
-        items: &[
-            ("angle", 1, "phase follows the pinion angle phi_a"),
-            ("time", 2, "phi_a replaced by w_ref*t in every excitation"),
-        ],
-    },
+/// `excitation` choices.
+const EXCITATION: &[(i32, &str)] = &[
+    (1, "angle-driven (phase follows phi_a)"),
+    (2, "time-driven (phi_a -> w_ref*t)"),
+];
+/// `mesh.stiffnessModel` choices.
+const STIFFNESS_MODELS: &[(i32, &str)] = &[
+    (1, "constant"),
+    (2, "Fourier"),
+    (3, "rectangular"),
+    (4, "trapezoidal"),
 ];
 
 fn build_table() -> Vec<Variable> {
@@ -256,13 +242,7 @@ fn build_table() -> Vec<Variable> {
         "",
         "contact force never pulls the teeth together (Modelica ElastoBacklash)",
     );
-    t.parameter(
-        "excitation",
-        Enumeration("GearFMU.Excitation"),
-        1.0,
-        "",
-        "1 angle-driven, 2 time-driven (phi_a -> w_ref*t)",
-    );
+    t.choice("excitation", 1, EXCITATION, "mesh excitation");
     t.parameter(
         "w_ref",
         Real,
@@ -271,12 +251,11 @@ fn build_table() -> Vec<Variable> {
         "reference pinion speed of the time-driven excitation",
     );
     t.parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0");
-    t.parameter(
+    t.choice(
         "mesh.stiffnessModel",
-        Enumeration("GearFMU.StiffnessModel"),
-        2.0,
-        "",
-        "1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal",
+        2,
+        STIFFNESS_MODELS,
+        "mesh stiffness model",
     );
     t.parameter(
         "mesh.k_mean",
@@ -777,10 +756,6 @@ impl Model for GearStage {
     fn variables() -> &'static [Variable] {
         static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
         TABLE.get_or_init(build_table)
-    }
-
-    fn enumerations() -> &'static [Enumeration] {
-        &ENUMS
     }
 
     fn initialize(

@@ -11,8 +11,6 @@ pub enum Kind {
     Real,
     Integer,
     Boolean,
-    /// Integer-valued, with a declared Enumeration type (name in [`Model::enumerations`]).
-    Enumeration(&'static str),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,13 +42,10 @@ pub struct Variable {
     pub description: String,
     /// For outputs: the inputs (value references) it depends on directly.
     pub depends_on: Vec<u32>,
-}
-
-/// A declared Enumeration type.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Enumeration {
-    pub name: &'static str,
-    pub items: &'static [(&'static str, i32, &'static str)],
+    /// For Integer choices: the allowed values and their meaning (written as min/max and
+    /// in the description; checked by `fmi2SetInteger`). FMI 2.0 Enumerations would say
+    /// this more directly, but libcosim ignores Enumeration variables, so choices are Integers.
+    pub choices: &'static [(i32, &'static str)],
 }
 
 /// An input signal, extrapolated by its derivatives (FMI `canInterpolateInputs`):
@@ -121,11 +116,6 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// The variable table; row `i` has value reference `i`.
     fn variables() -> &'static [Variable];
 
-    /// Declared Enumeration types.
-    fn enumerations() -> &'static [Enumeration] {
-        &[]
-    }
-
     /// Builds the model from the parameter values (`values[vr]`) and the inputs at `t0`,
     /// validating every parameter. `tolerance` is the master's, if it gave one.
     fn initialize(
@@ -174,6 +164,7 @@ impl TableBuilder {
             unit,
             description: description.to_string(),
             depends_on: Vec::new(),
+            choices: &[],
         });
         vr
     }
@@ -213,6 +204,26 @@ impl TableBuilder {
             description,
         );
         self.rows[vr as usize].depends_on = depends_on.to_vec();
+        vr
+    }
+
+    /// An Integer parameter that selects one of `choices`; the description lists them.
+    pub fn choice(
+        &mut self,
+        name: &str,
+        start: i32,
+        choices: &'static [(i32, &'static str)],
+        description: &str,
+    ) -> u32 {
+        let list: Vec<String> = choices.iter().map(|(v, n)| format!("{v} {n}")).collect();
+        let vr = self.parameter(
+            name,
+            Kind::Integer,
+            start as f64,
+            "",
+            &format!("{description}: {}", list.join(", ")),
+        );
+        self.rows[vr as usize].choices = choices;
         vr
     }
 

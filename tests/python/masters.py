@@ -15,7 +15,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 # Scenario per FMU of dist/ (an FMU without one fails the matrix test).
-SCENARIOS = {"GearStage": "seed003_rated"}
+SCENARIOS = {"GearStage": ["seed003_rated", "rect_rattle"]}
 INPUT_SUFFIX = ".tau"
 
 
@@ -99,7 +99,15 @@ def run_fmpy_slave(fmu, scenario, names):
     return np.array(rows)
 
 
+def quiet_libcosim():
+    """libcosim logs every FMI call at trace level by default; keep warnings and errors."""
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+
+
 def run_libcosim(fmu, scenario, names):
+    quiet_libcosim()
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -131,7 +139,7 @@ def initial_values(ex, idx, vars_, sv):
             ex.real_initial_value(idx, var.valueReference, float(v))
 
 
-def build_container(fmus, name, step, start_values, links=(), outdir=None):
+def build_container(fmus, name, step, start_values, links=(), outputs=(), outdir=None):
     """An FMU container (fmu-manipulation-toolbox) of `fmus` with parameters baked in as
     start values; unconnected inputs and outputs are exposed under their own names."""
     from fmu_manipulation_toolbox.container import FMUContainer
@@ -148,6 +156,8 @@ def build_container(fmus, name, step, start_values, links=(), outdir=None):
         c.add_start_value(fmu_name, port, str(value))
     for link in links:
         c.add_link(*link)
+    for fmu_name, port, exposed in outputs:
+        c.add_output(fmu_name, port, exposed)
     c.add_implicit_rule(auto_input=True, auto_output=True, auto_link=False)
     c.make_fmu(f"{name}.fmu", step_size=step)
     return outdir / f"{name}.fmu"

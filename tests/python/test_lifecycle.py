@@ -268,10 +268,13 @@ def test_tiny_zero_and_large_steps(hx):
     big = s.getReal([hx.vr[k] for k in OUT])
     steps = s.getInteger([hx.vr["solver.steps"]])[0]
     assert steps > 1000  # the solver stepped as it needed inside one 0.1 s communication step
+    # Against a master stepping at 1e-4 s: a 0.1 s communication step (300 mesh-mode periods)
+    # is as accurate, the solver steps as it needs inside it.
     r = hx.start(LOADED, name="ref")
-    r.doStep(0.0, 0.1)
+    for i in range(1000):
+        r.doStep(i * 1e-4, 1e-4)
     ref = r.getReal([hx.vr[k] for k in OUT])
-    assert np.allclose(big, ref, rtol=1e-6, atol=1e-12)
+    assert np.allclose(big, ref, rtol=1e-9, atol=0)
     assert s.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(0.1, abs=1e-15)
     for x in (s, r):
         x.freeInstance()

@@ -25,8 +25,9 @@ def write_table():
         "# Cross-master compatibility matrix",
         "",
         "Written by `tests/python/test_matrix.py` (part of `scripts/test`). Each FMU of `dist/` runs its",
-        "scenario (GearStage: `tests/scenarios/seed003_rated.txt`, the seed 003 gear at rated load with",
-        "TE and backlash, 0.1 s at a communication step of 1e-4 s) in each master; the outputs",
+        "scenarios in each master (GearStage: `tests/scenarios/seed003_rated.txt`, the seed 003 gear at",
+        "rated load with TE and backlash, 0.1 s at a communication step of 1e-4 s; `rect_rattle.txt`,",
+        "rectangular stiffness at 5 % load with rattle and Integer/Boolean parameters); the outputs",
         f"{', '.join(OUTPUTS)} at every communication point are compared with `fmpy.simulate_fmu`",
         f"(max |difference| / max |value|, limit {TOL:g}). Call sequences: `out/call-sequences/`.",
         "",
@@ -44,13 +45,15 @@ def test_every_fmu_has_a_scenario(fmu):
     assert fmu.stem in SCENARIOS, f"add a matrix scenario for {fmu.stem} in tests/python/masters.py"
 
 
-@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+CASES = [(fmu, sc) for fmu in DIST for sc in SCENARIOS.get(fmu.stem, [])]
+
+
+@pytest.mark.parametrize("fmu,scenario", CASES, ids=[f"{f.stem}-{s}" for f, s in CASES])
 @pytest.mark.parametrize("master", list(MASTERS))
-def test_master_agrees_with_fmpy(master, fmu):
+def test_master_agrees_with_fmpy(master, fmu, scenario):
     run, note = MASTERS[master]
-    scenario = SCENARIOS[fmu.stem]
     ref = run_fmpy_simulate(str(fmu), scenario, OUTPUTS)
-    RESULTS[(master, fmu.stem)] = (False, float("nan"), note)
+    RESULTS[(master, f"{fmu.stem} / {scenario}")] = (False, float("nan"), note)
     with call_log() as calls:
         got = run(str(fmu), scenario, OUTPUTS)
     assert got.shape == ref.shape, f"{got.shape} vs {ref.shape}"
@@ -58,12 +61,13 @@ def test_master_agrees_with_fmpy(master, fmu):
     seq = compress_calls(calls)
     folder = ROOT / "out" / "call-sequences"
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / f"{master.replace(' ', '_').replace('(', '').replace(')', '')}-{fmu.stem}.txt").write_text("\n".join(seq) + "\n")
+    (folder / f"{master.replace(' ', '_').replace('(', '').replace(')', '')}-{fmu.stem}-{scenario}.txt").write_text("\n".join(seq) + "\n")
     feats = call_features(calls)
     if master != "fmpy simulate_fmu" and err > 0:
         feats.append("ulp-level difference: masters round the communication times differently (t_c + h vs (i+1)*h)")
-    RESULTS[(master, fmu.stem)] = (True, err, note + "; " + ", ".join(feats))
+    RESULTS[(master, f"{fmu.stem} / {scenario}")] = (True, err, note + "; " + ", ".join(feats))
     assert any("fmi2DoStep" in c for c in seq), "the master really stepped our FMU"
+    assert not any(c[2] != "0" for c in calls if len(c) > 2), "every call returned fmi2OK"
     assert err <= TOL
 
 
