@@ -461,6 +461,15 @@ impl<M: Model> FmuInstance for Instance<M> {
         m.do_step(&c.inputs, t, h)
             .map_err(|e| format!("fmi2DoStep at t = {t}: {e}"))?;
         c.time = t + h;
+        if self.logger.enabled(Category::Events) {
+            if let Some(msg) = m.event_report() {
+                self.logger.log(
+                    fmi2OK,
+                    Category::Events,
+                    &format!("step to t = {}: {msg}", t + h),
+                );
+            }
+        }
         Ok(())
     }
 

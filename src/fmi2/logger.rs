@@ -45,7 +45,9 @@ impl Logger {
             callbacks,
             instance_name: CString::new(clean).unwrap_or_default(),
             logging_on,
-            enabled: [true; 4],
+            // loggingOn switches on all categories but the per-call trace logAll, which a
+            // master asks for by name (fmi2SetDebugLogging with no categories: all of them).
+            enabled: [true, true, true, false],
             trace: std::env::var_os(CALL_LOG_ENV).and_then(|p| {
                 std::fs::OpenOptions::new()
                     .create(true)

@@ -614,6 +614,8 @@ pub struct GearStage {
     t: f64,
     /// Outputs at `t` for the inputs in `sys` (vr 2..=19).
     out: Vec<f64>,
+    /// Mode at the start of the last step (for `logEvents`).
+    mode_before: Mode,
 }
 
 fn param(values: &[f64], v: u32) -> f64 {
@@ -879,6 +881,7 @@ impl Model for GearStage {
             integ,
             t: t0,
             out: Vec::new(),
+            mode_before: mode,
         };
         gs.out = gs.outputs(inputs);
         Ok(gs)
@@ -892,6 +895,7 @@ impl Model for GearStage {
             self.integ.rollback(&self.sys, self.t);
         }
         let target = t + h;
+        self.mode_before = self.integ.state_at(self.t).1;
         self.integ
             .advance(&self.sys, target, changed)
             .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
@@ -907,6 +911,24 @@ impl Model for GearStage {
         } else {
             self.outputs(inputs)[i]
         }
+    }
+
+    fn event_report(&self) -> Option<String> {
+        let (m0, m1) = (self.mode_before, self.integ.state_at(self.t).1);
+        if m0 == m1 {
+            return None;
+        }
+        Some(format!(
+            "contact {:?} -> {:?} ({} impacts in the step, {} in all), noPulling branch {:?} -> {:?}, stiffness segment {} -> {}",
+            m0.contact,
+            m1.contact,
+            m1.impacts - m0.impacts,
+            m1.impacts,
+            m0.regime,
+            m1.regime,
+            m0.seg,
+            m1.seg
+        ))
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {

@@ -131,6 +131,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Value of output `vr` at the current time.
     fn output(&self, vr: u32, inputs: &[InputSignal]) -> f64;
 
+    /// What happened in the last step worth a `logEvents` message (contact changes, ...),
+    /// if anything.
+    fn event_report(&self) -> Option<String> {
+        None
+    }
+
     /// `order`-th time derivative of output `vr` (order >= 1), if the model provides it.
     fn output_derivative(&self, vr: u32, order: i32, inputs: &[InputSignal]) -> Option<f64>;
 }

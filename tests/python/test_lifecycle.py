@@ -35,14 +35,14 @@ class Harness:
     def _log(self, env, name, status, category, message):
         self.messages.append((status, category.decode(), message.decode()))
 
-    def slave(self, name="gear", guid=None):
+    def slave(self, name="gear", guid=None, logging=False):
         s = FMU2Slave(
             guid=guid or self.md.guid,
             unzipDirectory=self.dir,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        s.instantiate(callbacks=self._cb)
+        s.instantiate(callbacks=self._cb, loggingOn=logging)
         return s
 
     def start(self, params=None, name="gear"):
@@ -420,3 +420,25 @@ def test_master_rejects_and_repeats_a_step(hx):
     s.freeFMUstate(saved)
     s.freeInstance()
     f.freeInstance()
+
+
+def test_log_events_reports_contact_changes_and_log_all_is_opt_in(hx):
+    s = hx.slave("events", logging=True)
+    n = len(hx.messages)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    hx.set(s, LOADED)
+    s.exitInitializationMode()
+    t = 0.0
+    for _ in range(100):
+        s.doStep(t, 1e-4)
+        t += 1e-4
+    new = hx.messages[n:]
+    events = [m for m in new if m[1] == "logEvents" and "impacts" in m[2]]
+    assert events, new[:5]
+    assert any("Gap" in m[2] for m in events)
+    assert not any(m[1] == "logAll" for m in new)  # loggingOn alone does not trace every call
+    s.setDebugLogging(True, [])  # no categories: all of them
+    s.doStep(t, 1e-4)
+    assert any(m[1] == "logAll" and m[2] == "fmi2DoStep" for m in hx.messages[n:])
+    s.freeInstance()
