@@ -4,6 +4,7 @@ mod common;
 use common::master;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -93,4 +94,41 @@ fn rust_master_matches_fmpy() {
         (mean - 79.028_661_397_354_92 / 0.032_889_241_727_506_8).abs() < 0.05 * mean,
         "{mean}"
     );
+}
+
+#[test]
+fn every_packaged_fmu_loads_and_runs_in_the_fmi_crate() {
+    let dist = root().join("dist");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dist).expect("dist/ exists: run scripts/build-fmus") {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "fmu") {
+            continue;
+        }
+        n += 1;
+        let import: Fmi2Import = fmi::import::from_path(&path).expect("load FMU");
+        let vars = master::variables(&import);
+        let outputs: Vec<u32> = import
+            .model_description()
+            .get_model_variables()
+            .filter(|v| {
+                format!("{:?}", v.causality) == "Output"
+                    && format!("{:?}", v.elem).starts_with("Real")
+            })
+            .map(|v| v.value_reference)
+            .collect();
+        assert!(!outputs.is_empty(), "{path:?} has Real outputs");
+        let mut inst = import
+            .instantiate_cs("every", false, false)
+            .expect("instantiate");
+        master::start(&mut inst, &vars, &[]);
+        let mut vals = vec![0.0; outputs.len()];
+        for i in 0..100 {
+            inst.do_step(i as f64 * 1e-4, 1e-4, true).unwrap();
+        }
+        inst.get_real(&outputs, &mut vals).unwrap();
+        assert!(vals.iter().all(|v| v.is_finite()), "{path:?}: {vals:?}");
+        inst.terminate().unwrap();
+    }
+    assert!(n >= 1, "no FMU in dist/");
 }
