@@ -21,6 +21,7 @@
 use super::{InputSignal, Kind, Model, ModelError, TableBuilder, Variable};
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
 use crate::physics::backlash::{dead_zone, Contact};
+use crate::physics::harmonics::Harmonics;
 use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
 use crate::physics::stiffness::{Stiffness, N_HARMONICS};
 use crate::physics::transmission_error::{TransmissionError, N_TE};
@@ -383,7 +384,24 @@ pub struct Mesh {
     te: TransmissionError,
     /// `rb_a^2/J_a + rb_b^2/J_b` = 1/m_red \[1/kg\].
     inv_m: f64,
+    inv_j_a: f64,
+    inv_j_b: f64,
+    inv_rb_b: f64,
+    /// Harmonics of the mesh phase the stiffness and the TE read.
+    n_harmonics: usize,
     inputs: [InputSignal; 2],
+}
+
+/// Mesh kinematics at `(t, y)`.
+#[derive(Clone, Copy, Debug)]
+struct Kin {
+    phase: f64,
+    phase_dot: f64,
+    h: Harmonics,
+    e: f64,
+    e_dot: f64,
+    x: f64,
+    x_dot: f64,
 }
 
 /// Everything derived from `(mode, t, y)`.
@@ -422,34 +440,52 @@ impl Mesh {
         self.z_a * self.theta(t, y).0 + self.phase0
     }
 
+    /// Kinematics of the mesh at `(t, y)`: mesh phase and its harmonics (computed once,
+    /// shared by the stiffness and the transmission error), `e`, `e'`, `x`, `x'`.
+    #[inline]
+    fn kin(&self, t: f64, y: &State) -> Kin {
+        let (th, th_dot) = self.theta(t, y);
+        let phase = self.z_a * th + self.phase0;
+        let h = Harmonics::new(phase, self.n_harmonics);
+        let (e, de) = self.te.eval_with(th, &h);
+        let e_dot = de * th_dot;
+        Kin {
+            phase,
+            phase_dot: self.z_a * th_dot,
+            h,
+            e,
+            e_dot,
+            x: y[DELTA] - e,
+            x_dot: y[DDELTA] - e_dot,
+        }
+    }
+
     #[inline]
     fn x(&self, t: f64, y: &State) -> (f64, f64, f64, f64) {
-        let (th, th_dot) = self.theta(t, y);
-        let (e, de) = self.te.eval(th);
-        let e_dot = de * th_dot;
-        (y[DELTA] - e, y[DDELTA] - e_dot, e, e_dot)
+        let k = self.kin(t, y);
+        (k.x, k.x_dot, k.e, k.e_dot)
     }
 
     #[inline]
     fn eval(&self, mode: &Mode, t: f64, y: &State) -> Eval {
-        let (th, th_dot) = self.theta(t, y);
-        let (x, x_dot, e, e_dot) = self.x(t, y);
-        let phase = self.z_a * th + self.phase0;
-        let (k, dk) = self.stiffness.eval(mode.seg, phase);
-        let g = dead_zone(mode.contact, x, self.b);
-        let f = self.damping.force(mode.contact, mode.regime, k * g, x_dot);
+        let kin = self.kin(t, y);
+        let (k, dk) = self.stiffness.eval_with(mode.seg, kin.phase, &kin.h);
+        let g = dead_zone(mode.contact, kin.x, self.b);
+        let f = self
+            .damping
+            .force(mode.contact, mode.regime, k * g, kin.x_dot);
         let tau_a = self.inputs[0].at(t);
         let tau_b = self.inputs[1].at(t);
-        let a_a = (tau_a - self.rb_a * f) / self.j_a;
-        let a_b = (tau_b + self.rb_b * f) / self.j_b;
-        let dd_delta = self.rb_a * tau_a / self.j_a - self.rb_b * tau_b / self.j_b - f * self.inv_m;
-        let w_b = (self.rb_a * y[W] - y[DDELTA]) / self.rb_b;
+        let a_a = (tau_a - self.rb_a * f) * self.inv_j_a;
+        let a_b = (tau_b + self.rb_b * f) * self.inv_j_b;
+        let dd_delta = self.rb_a * a_a - self.rb_b * a_b;
+        let w_b = (self.rb_a * y[W] - y[DDELTA]) * self.inv_rb_b;
         Eval {
-            e,
-            e_dot,
-            x,
-            x_dot,
-            phase_dot: self.z_a * th_dot,
+            e: kin.e,
+            e_dot: kin.e_dot,
+            x: kin.x,
+            x_dot: kin.x_dot,
+            phase_dot: kin.phase_dot,
             k,
             dk,
             g,
@@ -471,12 +507,15 @@ impl Mesh {
     }
 
     fn regime_ind(&self, mode: &Mode, contact: Contact, t: f64, y: &State) -> [f64; 2] {
-        let (x, x_dot, _, _) = self.x(t, y);
-        let (k, _) = self.stiffness.eval(mode.seg, self.phase(t, y));
+        self.regime_ind_with(mode, contact, &self.kin(t, y))
+    }
+
+    fn regime_ind_with(&self, mode: &Mode, contact: Contact, kin: &Kin) -> [f64; 2] {
+        let (k, _) = self.stiffness.eval_with(mode.seg, kin.phase, &kin.h);
         regime_indicators(
             contact,
-            k * dead_zone(contact, x, self.b),
-            self.damping.d * x_dot,
+            k * dead_zone(contact, kin.x, self.b),
+            self.damping.d * kin.x_dot,
         )
     }
 
@@ -554,7 +593,8 @@ impl System<N> for Mesh {
     /// `noPulling` regimes Full `[fc - fd, fc + fd]`, Limited `[fd - fc]`, Clamped `[-(fc + fd)]`;
     /// stiffness segment `[phase - lower, upper - phase]`.
     fn indicators(&self, mode: &Mode, t: f64, y: &State, out: &mut [f64; MAX_INDICATORS]) -> usize {
-        let (x, _, _, _) = self.x(t, y);
+        let kin = self.kin(t, y);
+        let x = kin.x;
         let mut n = 0;
         let mut push = |v: f64| {
             out[n] = v;
@@ -570,7 +610,7 @@ impl System<N> for Mesh {
             Contact::TwoFlank => {}
         }
         if self.damping.has_regimes(mode.contact) {
-            let r = self.regime_ind(mode, mode.contact, t, y);
+            let r = self.regime_ind_with(mode, mode.contact, &kin);
             match mode.regime {
                 Regime::Full => {
                     push(r[0]);
@@ -582,9 +622,8 @@ impl System<N> for Mesh {
         }
         if self.stiffness.is_piecewise() {
             let (lo, hi) = self.stiffness.segment_bounds(mode.seg);
-            let phase = self.phase(t, y);
-            push(phase - lo);
-            push(hi - phase);
+            push(kin.phase - lo);
+            push(hi - kin.phase);
         }
         n
     }
@@ -792,6 +831,8 @@ impl Model for GearStage {
             &array::<N_TE>(values, vr::TE_AMPLITUDE)?,
             &array::<N_TE>(values, vr::TE_ORDER)?,
             &array::<N_TE>(values, vr::TE_PHASE)?,
+            z_a,
+            phase0,
         );
         let phi0 = finite(values, vr::PHI_A_START)?;
         let w0 = finite(values, vr::W_A_START)?;
@@ -812,6 +853,7 @@ impl Model for GearStage {
                 ));
             }
         }
+        let (stiffness_h, te_h) = (stiffness.harmonics_needed(), te.harmonics_needed());
         let sys = Mesh {
             j_a,
             j_b,
@@ -826,6 +868,10 @@ impl Model for GearStage {
             stiffness,
             te,
             inv_m: 1.0 / reduced_mass(j_a, rb_a, j_b, rb_b),
+            inv_j_a: 1.0 / j_a,
+            inv_j_b: 1.0 / j_b,
+            inv_rb_b: 1.0 / rb_b,
+            n_harmonics: stiffness_h.max(te_h),
             inputs: [inputs[0], inputs[1]],
         };
         let mut y = State::from([phi0, w0, delta_start, 0.0, 0.0, 0.0, 0.0]);

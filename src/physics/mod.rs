@@ -7,6 +7,7 @@
 //! * `x = delta - e` \[m\], the relative coordinate the mesh spring sees;
 //! * `b = backlash/2` \[m\], the half gap of the dead zone (seed 003, eq. 3).
 pub mod backlash;
+pub mod harmonics;
 pub mod mesh_force;
 pub mod stiffness;
 pub mod transmission_error;

@@ -14,6 +14,7 @@
 //! Piecewise models are split into *segments* on which `k` is smooth. A segment is numbered
 //! globally, `m = cycle*n_seg + i`, so the integrator can hold it fixed during a step and
 //! locate the segment boundaries as events.
+use super::harmonics::Harmonics;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -155,10 +156,25 @@ impl Stiffness {
         }
     }
 
+    /// Harmonics of the mesh phase that [`Stiffness::eval_with`] reads (0 if none).
+    pub fn harmonics_needed(&self) -> usize {
+        match self {
+            Stiffness::Fourier { n, .. } => *n,
+            _ => 0,
+        }
+    }
+
     /// `(k, dk/dphase)` \[N/m, N/m/rad\] on segment `m` at `phase`. The segment's smooth formula
     /// is used even slightly outside its bounds, so `k` is smooth within a step.
     #[inline]
     pub fn eval(&self, m: i64, phase: f64) -> (f64, f64) {
+        self.eval_with(m, phase, &Harmonics::new(phase, self.harmonics_needed()))
+    }
+
+    /// As [`Stiffness::eval`], with the harmonics of `phase` already computed (at least
+    /// [`Stiffness::harmonics_needed`] of them).
+    #[inline]
+    pub fn eval_with(&self, m: i64, phase: f64, h: &Harmonics) -> (f64, f64) {
         match self {
             Stiffness::Constant { k } => (*k, 0.0),
             Stiffness::Fourier {
@@ -167,17 +183,11 @@ impl Stiffness {
                 k_sin,
                 n,
             } => {
-                let (s1, c1) = phase.sin_cos();
-                let (mut s, mut c) = (s1, c1);
                 let (mut k, mut dk) = (*k_mean, 0.0);
                 for j in 0..*n {
                     let jf = (j + 1) as f64;
-                    k += k_cos[j] * c + k_sin[j] * s;
-                    dk += jf * (k_sin[j] * c - k_cos[j] * s);
-                    // cos/sin((j+1)*phase) -> (j+2)*phase by the angle-addition recurrence.
-                    let cn = c * c1 - s * s1;
-                    s = s * c1 + c * s1;
-                    c = cn;
+                    k += k_cos[j] * h.c[j] + k_sin[j] * h.s[j];
+                    dk += jf * (k_sin[j] * h.c[j] - k_cos[j] * h.s[j]);
                 }
                 (k, dk)
             }

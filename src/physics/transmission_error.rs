@@ -2,50 +2,104 @@
 //! `e(theta) = sum_j A_j sin(o_j*theta + p_j)` \[m\], j = 1..8, where `theta` is the pinion
 //! angle `phi_a` (angle-driven) or `w_ref*t` (time-driven) and `o_j` a real order per pinion
 //! revolution (1 for run-out, `z_a` for the mesh frequency, ...).
+//!
+//! Terms at a mesh order (`o_j = m*z_a`, m = 1..8) are harmonics of the mesh phase
+//! `phase = z_a*theta + phase0`: `sin(o_j*theta + p_j) = sin(m*phase + q)` with
+//! `q = p_j - m*phase0`, so they reuse the harmonics the Fourier stiffness computes
+//! ([`TransmissionError::eval_with`]) instead of a `sin_cos` of their own.
+use super::harmonics::{Harmonics, MAX_HARMONICS};
 use serde::{Deserialize, Serialize};
 
 /// Number of transmission-error harmonics.
 pub const N_TE: usize = 8;
 
+/// A term at mesh harmonic `m`: `a*sin(m*phase + q)`, stored with `cos q`, `sin q`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct MeshTerm {
+    m: usize,
+    a: f64,
+    cq: f64,
+    sq: f64,
+}
+
 /// The active (non-zero amplitude) harmonics.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TransmissionError {
+    /// `(A, o, p)` of the terms not at a mesh order.
     terms: Vec<(f64, f64, f64)>,
+    mesh: Vec<MeshTerm>,
+    z: f64,
+    phase0: f64,
 }
 
 impl TransmissionError {
-    /// From amplitudes \[m\], orders \[1\] and phases \[rad\].
-    pub fn new(amplitude: &[f64; N_TE], order: &[f64; N_TE], phase: &[f64; N_TE]) -> Self {
-        let terms = (0..N_TE)
-            .filter(|&j| amplitude[j] != 0.0)
-            .map(|j| (amplitude[j], order[j], phase[j]))
-            .collect();
-        TransmissionError { terms }
+    /// From amplitudes \[m\], orders \[1\] and phases \[rad\], for a pinion of `z` teeth whose
+    /// mesh phase is `z*theta + phase0`.
+    pub fn new(
+        amplitude: &[f64; N_TE],
+        order: &[f64; N_TE],
+        phase: &[f64; N_TE],
+        z: f64,
+        phase0: f64,
+    ) -> Self {
+        let mut te = TransmissionError {
+            z,
+            phase0,
+            ..Default::default()
+        };
+        for j in (0..N_TE).filter(|&j| amplitude[j] != 0.0) {
+            let m = (order[j] / z).round();
+            if z > 0.0 && m >= 1.0 && m <= MAX_HARMONICS as f64 && m * z == order[j] {
+                let (sq, cq) = (phase[j] - m * phase0).sin_cos();
+                te.mesh.push(MeshTerm {
+                    m: m as usize,
+                    a: amplitude[j],
+                    cq,
+                    sq,
+                });
+            } else {
+                te.terms.push((amplitude[j], order[j], phase[j]));
+            }
+        }
+        te
     }
 
     /// Sum of the amplitudes \[m\] (a bound on `|e|`).
     pub fn amplitude_sum(&self) -> f64 {
-        self.terms.iter().map(|t| t.0.abs()).sum()
+        self.terms
+            .iter()
+            .map(|t| t.0.abs())
+            .chain(self.mesh.iter().map(|t| t.a.abs()))
+            .sum()
+    }
+
+    /// Harmonics of the mesh phase that [`TransmissionError::eval_with`] reads.
+    pub fn harmonics_needed(&self) -> usize {
+        self.mesh.iter().map(|t| t.m).max().unwrap_or(0)
     }
 
     /// `(e, de/dtheta)` \[m, m/rad\].
-    #[inline]
     pub fn eval(&self, theta: f64) -> (f64, f64) {
+        let h = Harmonics::new(self.z * theta + self.phase0, self.harmonics_needed());
+        self.eval_with(theta, &h)
+    }
+
+    /// As [`TransmissionError::eval`], with the harmonics of the mesh phase
+    /// `z*theta + phase0` already computed.
+    #[inline]
+    pub fn eval_with(&self, theta: f64, h: &Harmonics) -> (f64, f64) {
         let (mut e, mut de) = (0.0, 0.0);
+        for t in &self.mesh {
+            let (s, c) = (h.s[t.m - 1], h.c[t.m - 1]);
+            e += t.a * (s * t.cq + c * t.sq);
+            de += t.a * t.m as f64 * self.z * (c * t.cq - s * t.sq);
+        }
         for &(a, o, p) in &self.terms {
             let (s, c) = (o * theta + p).sin_cos();
             e += a * s;
             de += a * o * c;
         }
         (e, de)
-    }
-
-    /// `d2e/dtheta2` \[m/rad^2\].
-    pub fn second_derivative(&self, theta: f64) -> f64 {
-        self.terms
-            .iter()
-            .map(|&(a, o, p)| -a * o * o * (o * theta + p).sin())
-            .sum()
     }
 }
 
@@ -54,24 +108,32 @@ mod tests {
     use super::*;
 
     #[test]
-    fn derivatives_match_finite_differences() {
+    fn derivatives_match_finite_differences_and_mesh_terms_match_direct_sums() {
         let mut a = [0.0; N_TE];
         let mut o = [0.0; N_TE];
         let mut p = [0.0; N_TE];
-        (a[0], o[0], p[0]) = (1e-5, 14.0, 0.3);
-        (a[3], o[3], p[3]) = (2e-6, 1.0, -1.0);
-        let te = TransmissionError::new(&a, &o, &p);
-        assert_eq!(te.terms.len(), 2);
+        (a[0], o[0], p[0]) = (1e-5, 14.0, 0.3); // mesh order 1
+        (a[1], o[1], p[1]) = (3e-6, 42.0, -0.7); // mesh order 3
+        (a[3], o[3], p[3]) = (2e-6, 1.0, -1.0); // run-out
+        (a[4], o[4], p[4]) = (1e-6, 14.5, 0.1); // not a mesh order
+        let te = TransmissionError::new(&a, &o, &p, 14.0, 0.9);
+        assert_eq!((te.mesh.len(), te.terms.len()), (2, 2));
         let h = 1e-6;
         for i in 0..50 {
-            let th = -2.0 + 0.13 * i as f64;
+            let th = -2.0 + 0.13 * i as f64 + 1000.0 * (i % 3) as f64;
             let (e, de) = te.eval(th);
-            let want = 1e-5 * (14.0 * th + 0.3).sin() + 2e-6 * (th - 1.0).sin();
-            assert!((e - want).abs() < 1e-18);
+            let want: f64 = (0..N_TE).map(|j| a[j] * (o[j] * th + p[j]).sin()).sum();
+            let dwant: f64 = (0..N_TE)
+                .map(|j| a[j] * o[j] * (o[j] * th + p[j]).cos())
+                .sum();
+            // Both sides round their arguments (o*theta up to ~1e5 rad): eps*|o*theta| each.
+            let tol: f64 = (0..N_TE)
+                .map(|j| 8.0 * f64::EPSILON * a[j].abs() * (1.0 + (o[j] * th).abs()))
+                .sum();
+            assert!((e - want).abs() < tol, "{th}: {e} vs {want}");
+            assert!((de - dwant).abs() < 50.0 * tol, "{th}");
             let fd = (te.eval(th + h).0 - te.eval(th - h).0) / (2.0 * h);
-            assert!((de - fd).abs() < 1e-12);
-            let fd2 = (te.eval(th + h).1 - te.eval(th - h).1) / (2.0 * h);
-            assert!((te.second_derivative(th) - fd2).abs() < 1e-10);
+            assert!((de - fd).abs() < 1e-10);
         }
     }
 }
