@@ -45,6 +45,35 @@ fn main() {
         eprintln!("  rust master run {}/{repeats}: {dt:.4} s", r + 1);
     }
     println!("rust_sim_per_wall={}", stop / best);
+    // The same work without the FMI layer: the model called directly, same calls per step.
+    {
+        use gearfmu::models::gear_stage::GearStage;
+        use gearfmu::models::{InputSignal, Model};
+        let table = GearStage::variables();
+        let mut values: Vec<f64> = table.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+        let mut inputs = vec![InputSignal::default(); 2];
+        for (k, v) in &params {
+            let i = table.iter().position(|r| &r.name == k).unwrap();
+            match k.as_str() {
+                "flange_a.tau" => inputs[0].value = *v,
+                "flange_b.tau" => inputs[1].value = *v,
+                _ => values[i] = *v,
+            }
+        }
+        let mut best_direct = f64::INFINITY;
+        for _ in 0..repeats {
+            let mut m = GearStage::initialize(&values, &inputs, 0.0, None).unwrap();
+            let t0 = Instant::now();
+            for i in 0..n {
+                m.do_step(&inputs, i as f64 * step, step).unwrap();
+                for (b, &vr) in buf.iter_mut().zip(&outs) {
+                    *b = m.output(vr, &inputs);
+                }
+            }
+            best_direct = best_direct.min(t0.elapsed().as_secs_f64());
+        }
+        println!("direct_sim_per_wall={}", stop / best_direct);
+    }
     println!("steps_per_sim_s={}", counters[0] as f64 / stop);
     println!("rhs_per_sim_s={}", counters[1] as f64 / stop);
     // Calls that need no integration work.

@@ -55,7 +55,8 @@ def main():
         peers[method] = (t, holder["r"].nfev / stop)
 
     rows = [
-        ("simulated s per wall s, Rust master", rust["rust_sim_per_wall"], stop / peers["RK45"][0], "scipy RK45"),
+        ("simulated s per wall s, Rust master", rust["rust_sim_per_wall"], rust["direct_sim_per_wall"], "model called directly (no FMI layer)"),
+        ("simulated s per wall s, Rust master (scipy peer)", rust["rust_sim_per_wall"], stop / peers["RK45"][0], "scipy RK45"),
         ("simulated s per wall s, fmpy", stop / t_fmpy, stop / peers["DOP853"][0], "scipy DOP853"),
         ("RHS evaluations per simulated s", rust["rhs_per_sim_s"], peers["RK45"][1], "scipy RK45"),
         ("RHS evaluations per simulated s (DOP853 peer)", rust["rhs_per_sim_s"], peers["DOP853"][1], "scipy DOP853"),
