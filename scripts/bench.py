@@ -1,7 +1,7 @@
 """Benchmark report (not a test): gearfmu through the Rust master and fmpy, against a peer on
 the same work: scipy's solve_ivp integrating the same equations (tests/python/reference.py)
 at the same tolerance. Prints a table with ratios measured in this one run and writes
-out/bench.csv and out/bench.md."""
+out/bench.csv, out/bench.md and out/bench.png."""
 import pathlib
 import subprocess
 import sys
@@ -75,6 +75,22 @@ def main():
     print(table)
     (ROOT / "out").mkdir(exist_ok=True)
     (ROOT / "out" / "bench.md").write_text(table + "\n")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = ["gearfmu\nRust master", "gearfmu\nmodel direct", "gearfmu\nfmpy", "scipy RK45\nsame ODE", "scipy DOP853\nsame ODE"]
+    vals = [rust["rust_sim_per_wall"], rust["direct_sim_per_wall"], stop / t_fmpy, stop / peers["RK45"][0], stop / peers["DOP853"][0]]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.bar(labels, vals, color=["C0", "C0", "C0", "C7", "C7"])
+    ax.set_yscale("log")
+    ax.set_ylabel("simulated s per wall-clock s")
+    ax.set_title("seed 003 gear, 1450 rpm, rated load, rtol 1e-8, 0.1 s at 1e-4 s")
+    for i, v in enumerate(vals):
+        ax.text(i, v, f"{v:.3g}", ha="center", va="bottom")
+    fig.tight_layout()
+    fig.savefig(ROOT / "out" / "bench.png", dpi=110)
     with open(ROOT / "out" / "bench.csv", "w") as f:
         f.write("metric,gearfmu,peer,peer_value\n")
         for name, ours, peer, pname in rows:

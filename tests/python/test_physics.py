@@ -2,6 +2,7 @@
 import math
 
 import numpy as np
+import pytest
 from conftest import J_A, J_B, K_MEAN, M_RED, RB_A, RB_B, TAU_RATED, W_RATED, rel_max_err, simulate
 
 
@@ -22,7 +23,8 @@ def closed_form_delta(t, m, c, k, F, A, Om, p):
     return qp(t) + np.exp(-zeta * wn * t) * (C1 * np.cos(wd * t) + C2 * np.sin(wd * t))
 
 
-def test_closed_form_linear_mesh_with_sinusoidal_te(gearstage):
+@pytest.mark.parametrize("rtol", [1e-8, 1e-10])
+def test_closed_form_linear_mesh_with_sinusoidal_te(gearstage, rtol):
     A, order, phase, w_ref = 1e-5, 14.0, 0.4, W_RATED
     d = 444.0  # zeta ~ 0.01, so the free vibration lasts through the run
     tau_a, tau_b = 50.0, -200.0
@@ -39,13 +41,13 @@ def test_closed_form_linear_mesh_with_sinusoidal_te(gearstage):
         "te.phase[1]": phase,
         "flange_a.tau": tau_a,
         "flange_b.tau": tau_b,
-        "rtol": 1e-10,
+        "rtol": rtol,
     }
     stop = 0.02  # ~7 periods of the TE, ~70 of the mesh mode
     r = simulate(gearstage, stop, 1e-5, sv, ["mesh.delta", "mesh.te"])
     ref = closed_form_delta(r["time"], M_RED, d, K_MEAN, F, A, order * w_ref, phase)
     err = rel_max_err(r["mesh.delta"], ref)
-    print(f"closed form: max rel error {err:.3e}")
+    print(f"closed form, rtol {rtol:g}: max rel error {err:.3e}")
     assert err < 1e-6
     assert np.allclose(r["mesh.te"], A * np.sin(order * w_ref * r["time"] + phase), rtol=0, atol=1e-15)
 
@@ -111,6 +113,21 @@ def test_damped_energy_balance(gearstage):
     print(f"balance {np.max(np.abs(balance)) / turnover:.2e} of {turnover:.3e} J")
     assert r["energy.dissipated"][-1] > 0
     assert np.all(np.diff(r["energy.dissipated"]) >= -1e-15)
+    assert np.max(np.abs(balance)) < 1e-6 * turnover
+
+
+def test_damped_balance_without_excitation_is_input_minus_dissipated(gearstage):
+    # Constant stiffness, no TE: nothing but the torques and the damping changes the energy,
+    # so input - dissipated - (stored - stored(0)) = 0 and the excitation work is exactly 0.
+    sv = {"flange_a.tau": TAU_RATED, "flange_b.tau": -0.6 * TAU_RATED * RB_B / RB_A, "mesh.d_gap": 50.0,
+          "mesh.stiffnessModel": 1, "te.amplitude[1]": 0.0}
+    r = simulate(gearstage, 0.1, 1e-4, sv, ["energy.stored", "energy.input", "energy.dissipated", "energy.excitation", "mesh.impacts"])
+    stored = r["energy.stored"] - r["energy.stored"][0]
+    balance = r["energy.input"] - r["energy.dissipated"] - stored
+    turnover = np.max(np.abs(r["energy.input"]) + np.abs(r["energy.dissipated"]))
+    print(f"balance {np.max(np.abs(balance)) / turnover:.2e}, impacts {r['mesh.impacts'][-1]}")
+    assert np.all(r["energy.excitation"] == 0.0)
+    assert r["mesh.impacts"][-1] >= 1 and r["energy.dissipated"][-1] > 0
     assert np.max(np.abs(balance)) < 1e-6 * turnover
 
 
