@@ -935,7 +935,7 @@ impl Model for GearStage {
 
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
         let u = [inputs[0], inputs[1]];
-        let changed = u != self.sys.inputs;
+        let changed = !InputSignal::all_same(&u, &self.sys.inputs);
         if changed {
             self.sys.inputs = u;
             self.integ.rollback(&self.sys, self.t);
@@ -952,7 +952,7 @@ impl Model for GearStage {
 
     fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
         let i = (v - vr::PHI_A) as usize;
-        if inputs[..2] == self.sys.inputs {
+        if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
             self.out[i]
         } else {
             self.outputs(inputs)[i]

@@ -73,6 +73,21 @@ impl InputSignal {
     pub fn is_constant(&self) -> bool {
         self.der == [0.0, 0.0]
     }
+
+    /// Same signal over time: for constants the reference time does not matter, so a master
+    /// that sets an unchanged value again does not count as a change.
+    pub fn same_as(&self, other: &InputSignal) -> bool {
+        if self.is_constant() && other.is_constant() {
+            self.value == other.value
+        } else {
+            self == other
+        }
+    }
+
+    /// [`InputSignal::same_as`] for every signal of two lists.
+    pub fn all_same(a: &[InputSignal], b: &[InputSignal]) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.same_as(y))
+    }
 }
 
 /// A rejected value or failed computation, naming the variable where there is one.

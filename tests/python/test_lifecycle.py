@@ -442,3 +442,20 @@ def test_log_events_reports_contact_changes_and_log_all_is_opt_in(hx):
     s.doStep(t, 1e-4)
     assert any(m[1] == "logAll" and m[2] == "fmi2DoStep" for m in hx.messages[n:])
     s.freeInstance()
+
+
+def test_setting_an_unchanged_input_again_keeps_the_internal_steps(hx):
+    # A master that sets the same torques before every step (as coupled masters do) gets the
+    # same internal steps as one that sets them once: no rollback for an unchanged value.
+    vr = hx.vr
+    names = [vr["flange_a.tau"], vr["flange_b.tau"]]
+    a, b = hx.start(LOADED, "once"), hx.start(LOADED, "every")
+    for i in range(200):
+        b.setReal(names, [LOADED["flange_a.tau"], LOADED["flange_b.tau"]])
+        a.doStep(i * 1e-5, 1e-5)
+        b.doStep(i * 1e-5, 1e-5)
+    steps = [x.getInteger([vr["solver.steps"]])[0] for x in (a, b)]
+    assert steps[0] == steps[1]
+    assert a.getReal([vr[k] for k in OUT]) == b.getReal([vr[k] for k in OUT])
+    a.freeInstance()
+    b.freeInstance()
