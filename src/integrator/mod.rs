@@ -216,11 +216,6 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         }
     }
 
-    /// Derivative `y'` at the current point.
-    pub fn derivative(&self) -> SVector<f64, N> {
-        self.f
-    }
-
     /// Moves the current point back to `t` inside the last step (the inputs change at `t`).
     pub fn rollback<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64) {
         if t < self.t {
