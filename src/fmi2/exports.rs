@@ -535,6 +535,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             ));
         }
         let bytes = data[head..].to_vec();
+        inst.check_state(&bytes)
+            .map_err(|e| format!("{api}: {e}"))?;
         // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
         let slot = unsafe { &mut *FMUstate };
         match state_ref(*slot, guid) {

@@ -49,6 +49,8 @@ pub trait FmuInstance {
     fn time(&self) -> f64;
     fn save_state(&self) -> Vec<u8>;
     fn restore_state(&mut self, bytes: &[u8]) -> CallResult;
+    /// Whether `bytes` is a state of this model (checked by `fmi2DeSerializeFMUstate`).
+    fn check_state(&self, bytes: &[u8]) -> CallResult;
 }
 
 /// Everything an FMU state snapshot holds.
@@ -95,6 +97,22 @@ fn fresh_core<M: Model>() -> Core<M> {
         tolerance: None,
         time: 0.0,
     }
+}
+
+fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
+    let core: Core<M> =
+        postcard::from_bytes(bytes).map_err(|e| format!("FMU state is corrupt: {e}"))?;
+    let n_inputs = M::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .count();
+    if core.values.len() != M::variables().len()
+        || core.inputs.len() != n_inputs
+        || (core.phase == Phase::StepMode && core.model.is_none())
+    {
+        return Err("FMU state does not belong to this model".into());
+    }
+    Ok(core)
 }
 
 impl<M: Model> Instance<M> {
@@ -482,14 +500,13 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> CallResult {
-        let core: Core<M> =
-            postcard::from_bytes(bytes).map_err(|e| format!("FMU state is corrupt: {e}"))?;
-        if core.values.len() != M::variables().len() {
-            return Err("FMU state does not belong to this model".into());
-        }
-        self.core = core;
+        self.core = parse_state::<M>(bytes)?;
         self.logger
             .log(fmi2OK, Category::Events, "FMU state restored");
         Ok(())
+    }
+
+    fn check_state(&self, bytes: &[u8]) -> CallResult {
+        parse_state::<M>(bytes).map(|_| ())
     }
 }

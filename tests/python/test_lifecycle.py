@@ -118,6 +118,10 @@ def test_state_get_set_serialize_continue_identically(hx):
     with pytest.raises(FMICallException):
         y.deSerializeFMUstate(b"\x00" * 40)
     assert "not a serialized state" in hx.last_error()
+    y.reset()
+    with pytest.raises(FMICallException):
+        y.deSerializeFMUstate(blob[:-10])  # right header, truncated body
+    assert "corrupt" in hx.last_error()
     y.freeInstance()
 
 
@@ -459,3 +463,84 @@ def test_setting_an_unchanged_input_again_keeps_the_internal_steps(hx):
     assert a.getReal([vr[k] for k in OUT]) == b.getReal([vr[k] for k in OUT])
     a.freeInstance()
     b.freeInstance()
+
+
+def test_random_call_sequences_never_crash(hx):
+    # 3000 calls in random order with good and bad arguments: every call returns a status
+    # (FMICallException for errors), the process survives, and a reset instance still runs.
+    rng = np.random.default_rng(2026)
+    vr = hx.vr
+    n_vars = len(hx.md.modelVariables)
+    s = hx.slave("fuzz")
+    state = [None]
+    bad = [float("nan"), float("inf"), -1.0, 0.0, 1e300, -1e-300]
+
+    def rnd_vr():
+        return int(rng.integers(0, n_vars + 5)) if rng.random() < 0.9 else 4_000_000_000
+
+    def rnd_real():
+        return float(rng.choice(bad)) if rng.random() < 0.3 else float(rng.normal(0, 100))
+
+    t = [0.0]
+
+    def step(h):
+        s.doStep(t[0], h)
+        t[0] += h
+
+    actions = [
+        lambda: s.setupExperiment(startTime=0.0),
+        lambda: s.enterInitializationMode(),
+        lambda: s.exitInitializationMode(),
+        lambda: s.terminate(),
+        lambda: s.reset(),
+        lambda: s.setReal([rnd_vr()], [rnd_real()]),
+        lambda: s.getReal([rnd_vr()]),
+        lambda: s.setInteger([rnd_vr()], [int(rng.integers(-5, 10))]),
+        lambda: s.getInteger([rnd_vr()]),
+        lambda: s.setBoolean([rnd_vr()], [bool(rng.integers(0, 2))]),
+        lambda: s.getBoolean([rnd_vr()]),
+        lambda: step(float(rng.choice([1e-4, 0.0, -1e-3, float("nan"), 1e-12]))),
+        lambda: s.doStep(float(rng.normal()), 1e-4),
+        lambda: s.setRealInputDerivatives([rnd_vr()], [int(rng.integers(0, 4))], [rnd_real()]),
+        lambda: s.getRealOutputDerivatives([rnd_vr()], [int(rng.integers(0, 3))]),
+        lambda: state.__setitem__(0, s.getFMUstate()),
+        lambda: s.setFMUstate(state[0]) if state[0] is not None else None,
+        lambda: s.deSerializeFMUstate(s.serializeFMUstate(state[0])[: int(rng.integers(0, 64))]) if state[0] is not None else None,
+        lambda: s.getRealStatus(int(rng.integers(0, 5))),
+        lambda: s.cancelStep(),
+        lambda: s.setDebugLogging(bool(rng.integers(0, 2)), [str(rng.choice(["logAll", "logEvents", "bogus"]))]),
+    ]
+    def recover():
+        # After an error, bring the instance back to a random good state so that the next
+        # calls exercise initialization and step mode, not just the error state.
+        s.reset()
+        t[0] = 0.0
+        s.setupExperiment(startTime=0.0)
+        if rng.random() < 0.8:
+            s.enterInitializationMode()
+            if rng.random() < 0.8:
+                s.exitInitializationMode()
+
+    errors, ok = 0, [0] * len(actions)
+    for _ in range(3000):
+        k = int(rng.integers(0, len(actions)))
+        try:
+            actions[k]()
+            ok[k] += 1
+        except FMICallException:
+            errors += 1
+            recover()
+    assert errors > 100  # the bad calls were refused...
+    # ...while good calls ran in every state: setup, enter/exit init, terminate, set/get, step.
+    assert min(ok[i] for i in (0, 1, 2, 3, 5, 6, 11)) > 5, ok
+    s.reset()  # ...and the instance is still usable
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    hx.set(s, LOADED)
+    s.exitInitializationMode()
+    got, _ = hx.run(s, 0.0, 20, 1e-4, OUT)
+    ref = hx.start(LOADED, "clean")
+    want, _ = hx.run(ref, 0.0, 20, 1e-4, OUT)
+    assert np.array_equal(got, want)
+    s.freeInstance()
+    ref.freeInstance()
