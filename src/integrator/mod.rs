@@ -44,6 +44,11 @@ pub trait System<const N: usize> {
         t: f64,
         y: &mut SVector<f64, N>,
     ) -> Self::Mode;
+    /// Largest step the system allows from `(t, y)` so that its indicators are sampled finely
+    /// enough (events are detected from signs at step ends). Default: no bound.
+    fn step_bound(&self, _mode: &Self::Mode, _t: f64, _y: &SVector<f64, N>) -> f64 {
+        f64::INFINITY
+    }
 }
 
 /// Counters, for diagnostics and benchmarks.
@@ -276,7 +281,10 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             if self.h <= 0.0 {
                 self.h = self.initial_step(sys, t_end - self.t);
             }
-            let mut h = self.h.min(self.max_step);
+            let mut h = self
+                .h
+                .min(self.max_step)
+                .min(sys.step_bound(&self.mode, self.t, &self.y));
             let mut clipped = false;
             if clip && self.t + h >= t_end - tiny(t_end) {
                 h = t_end - self.t;

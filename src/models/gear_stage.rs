@@ -30,6 +30,9 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
+/// Indicator samples per period of the fastest transmission-error term.
+const TE_SAMPLES_PER_PERIOD: f64 = 32.0;
+
 /// Value references. Row `vr` of [`GearStage::variables`].
 pub mod vr {
     pub const TAU_A: u32 = 0;
@@ -389,6 +392,8 @@ pub struct Mesh {
     inv_rb_b: f64,
     /// Harmonics of the mesh phase the stiffness and the TE read.
     n_harmonics: usize,
+    /// Largest TE order (for the step bound).
+    te_max_order: f64,
     inputs: [InputSignal; 2],
 }
 
@@ -628,6 +633,22 @@ impl System<N> for Mesh {
         n
     }
 
+    /// The contact indicators see the transmission error, which the error control does not
+    /// (in free flight `delta` is exact with any step): sample them at least
+    /// `TE_SAMPLES_PER_PERIOD` times per period of the fastest TE term, so an excursion across
+    /// the flank lasting 1/32 of that period (a depth of ~0.5 % of its amplitude) is not missed.
+    fn step_bound(&self, mode: &Mode, t: f64, y: &State) -> f64 {
+        if mode.contact == Contact::TwoFlank && !self.damping.has_regimes(mode.contact) {
+            return f64::INFINITY;
+        }
+        let rate = self.te_max_order * self.theta(t, y).1.abs();
+        if rate > 0.0 {
+            std::f64::consts::TAU / (TE_SAMPLES_PER_PERIOD * rate)
+        } else {
+            f64::INFINITY
+        }
+    }
+
     fn on_event(&self, mode: &Mode, _fired: usize, t: f64, y: &mut State) -> Mode {
         let m = self.consistent_mode(Some(mode), t, y);
         if m.seg != mode.seg {
@@ -854,6 +875,7 @@ impl Model for GearStage {
             }
         }
         let (stiffness_h, te_h) = (stiffness.harmonics_needed(), te.harmonics_needed());
+        let te_max_order = te.max_order();
         let sys = Mesh {
             j_a,
             j_b,
@@ -872,6 +894,7 @@ impl Model for GearStage {
             inv_j_b: 1.0 / j_b,
             inv_rb_b: 1.0 / rb_b,
             n_harmonics: stiffness_h.max(te_h),
+            te_max_order,
             inputs: [inputs[0], inputs[1]],
         };
         let mut y = State::from([phi0, w0, delta_start, 0.0, 0.0, 0.0, 0.0]);

@@ -73,6 +73,15 @@ impl TransmissionError {
             .sum()
     }
 
+    /// Largest `|order|` of the active terms (0 without TE).
+    pub fn max_order(&self) -> f64 {
+        self.terms
+            .iter()
+            .map(|t| t.1.abs())
+            .chain(self.mesh.iter().map(|t| t.m as f64 * self.z))
+            .fold(0.0, f64::max)
+    }
+
     /// Harmonics of the mesh phase that [`TransmissionError::eval_with`] reads.
     pub fn harmonics_needed(&self) -> usize {
         self.mesh.iter().map(|t| t.m).max().unwrap_or(0)

@@ -147,3 +147,28 @@ def test_excitation_follows_the_rotation(gearstage):
     # And each peak sits at the same mesh phase.
     ph = np.mod(z * phi[peaks] + phase0 + math.pi, 2 * math.pi) - math.pi
     assert np.max(np.abs(ph)) < 2 * math.pi * 0.05
+
+
+def test_a_brief_contact_driven_by_a_fast_te_is_not_missed(gearstage):
+    # In free flight delta is constant and the solver would take its largest steps, but the
+    # contact indicator follows the TE. Two TE terms of orders 112 and 113 beat: the teeth
+    # touch only near the envelope maximum (t ~ 19 ms), during ~16 us (half a TE period is 180 us).
+    A, w, b = 1e-5, W_RATED, 1e-4
+    e = lambda t: A * (math.sin(112 * w * t) + math.sin(113 * w * t + math.pi))  # noqa: E731
+    ts = np.linspace(0.0, 0.03, 3_000_001)
+    ev = A * (np.sin(112 * w * ts) + np.sin(113 * w * ts + math.pi))
+    thr = ev.max() - 0.02 * A
+    i = int(np.argmax(ev > thr))
+    from scipy.optimize import brentq
+
+    t_first = brentq(lambda t: e(t) - thr, ts[i - 1], ts[i])
+    sv = {
+        "excitation": 2, "w_ref": w, "mesh.d": 0.0, "mesh.stiffnessModel": 1,
+        "te.amplitude[1]": A, "te.order[1]": 112.0, "te.amplitude[2]": A, "te.order[2]": 113.0, "te.phase[2]": math.pi,
+        "delta_start": -b + thr,  # back flank touches when e > thr
+    }
+    r = simulate(gearstage, 0.03, 1e-6, sv, ["mesh.impacts", "mesh.contact"])
+    first = int(np.argmax(r["mesh.impacts"] > 0))
+    assert r["mesh.impacts"][-1] >= 1
+    assert r["time"][first - 1] < t_first <= r["time"][first] + 1e-12
+    assert r["mesh.contact"][first] == -1
