@@ -44,6 +44,12 @@ pub trait System<const N: usize> {
         t: f64,
         y: &mut SVector<f64, N>,
     ) -> Self::Mode;
+    /// Indicator checks inside each step of `mode`, on the dense output, besides the step end
+    /// (an indicator that dips below zero and back within a step is found if a sample falls
+    /// into the dip). Default: none.
+    fn interior_samples(&self, _mode: &Self::Mode) -> usize {
+        0
+    }
     /// Largest step the system allows from `(t, y)` so that its indicators are sampled finely
     /// enough (events are detected from signs at step ends). Default: no bound.
     fn step_bound(&self, _mode: &Self::Mode, _t: f64, _y: &SVector<f64, N>) -> f64 {
@@ -323,15 +329,32 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             self.stats.steps += 1;
 
             n_ind = n_ind.min(sys.indicators(&mode, t_new, &y_new, &mut ind1));
-            // Earliest instant an indicator turns negative.
+            // Earliest instant an indicator turns negative: scan the interior samples the
+            // system asks for (on the dense output), then the step end.
             let mut first: Option<(usize, f64, f64)> = None;
-            for i in 0..n_ind {
-                if ind1[i] < 0.0 && ind0[i] >= 0.0 {
-                    let (lo, hi) = self.locate(sys, &dense, i, t, ind0[i], t_new, ind1[i]);
-                    if first.is_none_or(|f| hi < f.2) {
-                        first = Some((i, lo, hi));
+            let k = sys.interior_samples(&mode);
+            let (mut ta, mut ia) = (t, ind0);
+            for j in 1..=k + 1 {
+                let (tb, ib) = if j <= k {
+                    let tj = t + h * j as f64 / (k + 1) as f64;
+                    let mut buf = [0.0; MAX_INDICATORS];
+                    sys.indicators(&mode, tj, &dense.eval(tj), &mut buf);
+                    (tj, buf)
+                } else {
+                    (t_new, ind1)
+                };
+                for i in 0..n_ind {
+                    if ib[i] < 0.0 && ia[i] >= 0.0 {
+                        let (lo, hi) = self.locate(sys, &dense, i, ta, ia[i], tb, ib[i]);
+                        if first.is_none_or(|f| hi < f.2) {
+                            first = Some((i, lo, hi));
+                        }
                     }
                 }
+                if first.is_some() {
+                    break;
+                }
+                (ta, ia) = (tb, ib);
             }
             match first {
                 None => {

@@ -633,6 +633,17 @@ impl System<N> for Mesh {
         n
     }
 
+    /// In the gap the solver takes long steps (free flight is smooth), so the contact
+    /// indicators are also checked at 3 interior points of each step: a graze of a flank
+    /// inside one step is found unless it lasts less than a quarter step.
+    fn interior_samples(&self, mode: &Mode) -> usize {
+        if mode.contact == Contact::Gap {
+            3
+        } else {
+            0
+        }
+    }
+
     /// The contact indicators see the transmission error, which the error control does not
     /// (in free flight `delta` is exact with any step): sample them at least
     /// `TE_SAMPLES_PER_PERIOD` times per period of the fastest TE term, so an excursion across

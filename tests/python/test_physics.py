@@ -172,3 +172,36 @@ def test_a_brief_contact_driven_by_a_fast_te_is_not_missed(gearstage):
     assert r["mesh.impacts"][-1] >= 1
     assert r["time"][first - 1] < t_first <= r["time"][first] + 1e-12
     assert r["mesh.contact"][first] == -1
+
+
+@pytest.mark.parametrize("t_m", 1.25e-3 + 1e-4 * np.arange(7))
+def test_a_graze_from_the_flight_itself_is_not_missed(gearstage, t_m):
+    # Pinion torque ramp tau_a = c0 + c1*t (given by its derivative): the relative motion in
+    # the gap is the cubic x = x0 + K*(c0 t^2/2 + c1 t^3/6), K = rb_a/J_a, which turns back at
+    # t_m = -2 c0/c1 after touching the drive flank by eps = 0.1 um for ~50 us. The solver
+    # steps up to 1e-4 s there (the cubic is integrated exactly), so only the interior
+    # indicator samples can see the touch.
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    from scipy.optimize import brentq
+
+    K, c0, eps, b = RB_A / J_A, 10.0, 1e-7, 1e-4
+    c1 = -2 * c0 / t_m
+    x0 = b - K * c0 * t_m**2 / 6 + eps
+    x = lambda t: x0 + K * (c0 * t**2 / 2 + c1 * t**3 / 6)  # noqa: E731
+    t_touch = brentq(lambda t: x(t) - b, 0.0, t_m)
+    md = read_model_description(gearstage)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(gearstage), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="graze")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([vr["te.amplitude[1]"], vr["mesh.d"], vr["delta_start"]], [0.0, 0.0, x0])
+    s.exitInitializationMode()
+    s.setReal([vr["flange_a.tau"]], [c0])
+    s.setRealInputDerivatives([vr["flange_a.tau"]], [1], [c1])
+    s.doStep(0.0, 2.5e-3)  # one communication step: the solver chooses its own steps
+    impacts = s.getInteger([vr["mesh.impacts"]])[0]
+    s.terminate()
+    s.freeInstance()
+    assert impacts >= 1, f"the graze of the drive flank at t = {t_touch:.6f} s was missed"
