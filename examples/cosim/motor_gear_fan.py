@@ -18,7 +18,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "python"))
 from conftest import GEARSTAGE  # noqa: E402
-from masters import build_container, initial_values, quiet_libcosim, write_ssp  # noqa: E402
+from masters import build_container, initial_values, open_slave, quiet_libcosim, write_ssp  # noqa: E402
 
 FMU_DIR = ROOT / "out" / "fmus"
 STOP, STEP = 0.3, 1e-4
@@ -134,13 +134,7 @@ def run_reference():
     coupling as the fixed-step masters: every FMU steps with the inputs transferred after the
     previous step, and the pythonfmu FMUs compute their torque in doStep from the speed they
     were given, so the torque applied over step k comes from the speeds at t_(k-1)."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    md = read_model_description(GEARSTAGE)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(GEARSTAGE), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="ref")
-    s.instantiate()
+    s, _, vr = open_slave(GEARSTAGE, "ref")
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     for k, v in GEAR.items():

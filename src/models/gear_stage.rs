@@ -788,12 +788,23 @@ fn build_stiffness(values: &[f64]) -> Result<Stiffness, ModelError> {
 }
 
 impl GearStage {
+    /// The ODE system with `inputs`: borrowed when they are the ones it holds (every doStep),
+    /// a copy only for outputs read after a new input was set.
+    fn system_with(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Mesh> {
+        if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
+            std::borrow::Cow::Borrowed(&self.sys)
+        } else {
+            let mut sys = self.sys.clone();
+            sys.inputs = [inputs[0], inputs[1]];
+            std::borrow::Cow::Owned(sys)
+        }
+    }
+
     fn outputs(&self, inputs: &[InputSignal]) -> Vec<f64> {
-        let mut sys = self.sys.clone();
-        sys.inputs = [inputs[0], inputs[1]];
+        let sys = self.system_with(inputs);
         let (y, mode) = self.integ.state_at(self.t);
         let v = sys.eval(&mode, self.t, &y);
-        let s = &sys;
+        let s = &*sys;
         let stored = 0.5 * (s.j_a * y[W] * y[W] + s.j_b * v.w_b * v.w_b + v.k * v.g * v.g);
         let st = &self.integ.stats;
         let sat = |n: u64| n.min(i32::MAX as u64) as f64;
@@ -1015,8 +1026,7 @@ impl Model for GearStage {
         if order != 1 || !(vr::PHI_A..=vr::E_EXCITATION).contains(&v) {
             return None;
         }
-        let mut sys = self.sys.clone();
-        sys.inputs = [inputs[0], inputs[1]];
+        let sys = self.system_with(inputs);
         let (y, mode) = self.integ.state_at(self.t);
         let t = self.t;
         let v0 = sys.eval(&mode, t, &y);

@@ -38,6 +38,15 @@ def call_log():
         os.unlink(path)
 
 
+def open_slave(fmu, name):
+    """An instantiated fmpy FMU2Slave of `fmu`, with its model description and value references."""
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    s.instantiate()
+    return s, md, vr
+
+
 def split(sv, md):
     """Scenario start values -> (parameters, inputs)."""
     causality = {v.name: v.causality for v in md.modelVariables}
@@ -74,11 +83,8 @@ def run_fmpy_slave(fmu, scenario, names):
     """Hand-written loop on fmpy's FMU2Slave: inputs set before fmi2EnterInitializationMode,
     outputs read in initialization mode, then a fixed-step loop."""
     stop, step, sv = read_scenario(scenario)
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s, md, vr = open_slave(fmu, "fmpy-slave")
     params, inputs = split(sv, md)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="fmpy-slave")
-    s.instantiate()
     set_ = setter(s, md)
     s.setupExperiment(startTime=0.0, stopTime=stop)
     for k, v in inputs.items():

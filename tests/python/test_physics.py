@@ -181,8 +181,7 @@ def test_a_graze_from_the_flight_itself_is_not_missed(gearstage, t_m):
     # t_m = -2 c0/c1 after touching the drive flank by eps = 0.1 um for ~50 us. The solver
     # steps up to 1e-4 s there (the cubic is integrated exactly), so only the interior
     # indicator samples can see the touch.
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
+    from masters import open_slave
     from scipy.optimize import brentq
 
     K, c0, eps, b = RB_A / J_A, 10.0, 1e-7, 1e-4
@@ -190,10 +189,7 @@ def test_a_graze_from_the_flight_itself_is_not_missed(gearstage, t_m):
     x0 = b - K * c0 * t_m**2 / 6 + eps
     x = lambda t: x0 + K * (c0 * t**2 / 2 + c1 * t**3 / 6)  # noqa: E731
     t_touch = brentq(lambda t: x(t) - b, 0.0, t_m)
-    md = read_model_description(gearstage)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(gearstage), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="graze")
-    s.instantiate()
+    s, _, vr = open_slave(gearstage, "graze")
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     s.setReal([vr["te.amplitude[1]"], vr["mesh.d"], vr["delta_start"]], [0.0, 0.0, x0])
