@@ -53,7 +53,7 @@ fn main() {
         let mut values: Vec<f64> = table.iter().map(|v| v.start.unwrap_or(0.0)).collect();
         let mut inputs = vec![InputSignal::default(); 2];
         for (k, v) in &params {
-            let i = table.iter().position(|r| &r.name == k).unwrap();
+            let i = table.iter().position(|r| r.name == k).unwrap();
             match k.as_str() {
                 "flange_a.tau" => inputs[0].value = *v,
                 "flange_b.tau" => inputs[1].value = *v,

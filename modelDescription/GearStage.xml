@@ -300,35 +300,35 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="te.order[1]" valueReference="69" description="order 1 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[1]" valueReference="69" description="order per pinion revolution of transmission error 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="14.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="te.order[2]" valueReference="70" description="order 2 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[2]" valueReference="70" description="order per pinion revolution of transmission error 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="28.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="te.order[3]" valueReference="71" description="order 3 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[3]" valueReference="71" description="order per pinion revolution of transmission error 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="42.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="te.order[4]" valueReference="72" description="order 4 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[4]" valueReference="72" description="order per pinion revolution of transmission error 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="56.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="te.order[5]" valueReference="73" description="order 5 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[5]" valueReference="73" description="order per pinion revolution of transmission error 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="70.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="te.order[6]" valueReference="74" description="order 6 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[6]" valueReference="74" description="order per pinion revolution of transmission error 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="84.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="te.order[7]" valueReference="75" description="order 7 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[7]" valueReference="75" description="order per pinion revolution of transmission error 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="98.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="te.order[8]" valueReference="76" description="order 8 per pinion revolution" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te.order[8]" valueReference="76" description="order per pinion revolution of transmission error 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="112.0"/>
     </ScalarVariable>
     <!-- index 78 -->

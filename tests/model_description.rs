@@ -188,10 +188,7 @@ fn check_model<M: Model>() {
 #[test]
 fn gear_stage_xml_matches_the_variable_table() {
     check_model::<GearStage>();
-    let names: Vec<&str> = GearStage::variables()
-        .iter()
-        .map(|v| v.name.as_str())
-        .collect();
+    let names: Vec<&str> = GearStage::variables().iter().map(|v| v.name).collect();
     for required in [
         "flange_a.tau",
         "flange_b.tau",

@@ -90,9 +90,9 @@ pub fn model_description<M: Model>() -> String {
     s.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
         let _ = write!(s, "    <!-- index {} -->\n    <ScalarVariable", i + 1);
-        attr(&mut s, "name", &v.name);
+        attr(&mut s, "name", v.name);
         attr(&mut s, "valueReference", &v.vr.to_string());
-        attr(&mut s, "description", &v.description);
+        attr(&mut s, "description", &v.full_description());
         let (caus, var) = (causality(v.causality), variability(v.variability));
         attr(&mut s, "causality", caus);
         attr(&mut s, "variability", var);

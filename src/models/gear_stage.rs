@@ -18,7 +18,7 @@
 //! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
-use super::{InputSignal, Kind, Model, ModelError, TableBuilder, Variable};
+use super::{table, InputSignal, Kind, Model, ModelError, Variable};
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::harmonics::Harmonics;
@@ -28,7 +28,6 @@ use crate::physics::transmission_error::{TransmissionError, N_TE};
 use crate::physics::{reduced_mass, static_mesh_force};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
 
 /// Indicator samples per period of the fastest transmission-error term.
 const TE_SAMPLES_PER_PERIOD: f64 = 32.0;
@@ -131,233 +130,178 @@ const STIFFNESS_MODELS: &[(i32, &str)] = &[
     (4, "trapezoidal"),
 ];
 
-fn build_table() -> Vec<Variable> {
-    use Kind::*;
-    let mut t = TableBuilder::default();
-    let u = [
-        t.input(
-            "flange_a.tau",
-            "N.m",
-            "torque the outside applies to the pinion",
-        ),
-        t.input(
-            "flange_b.tau",
-            "N.m",
-            "torque the outside applies to the wheel",
-        ),
-    ];
-    t.output("flange_a.phi", Real, "rad", "pinion angle", &[]);
-    t.output("flange_b.phi", Real, "rad", "wheel angle", &[]);
-    t.output("flange_a.w", Real, "rad/s", "pinion speed", &[]);
-    t.output("flange_b.w", Real, "rad/s", "wheel speed", &[]);
-    t.output("flange_a.a", Real, "rad/s2", "pinion acceleration", &u);
-    t.output("flange_b.a", Real, "rad/s2", "wheel acceleration", &u);
-    t.output(
-        "mesh.delta",
-        Real,
-        "m",
-        "mesh deflection rb_a*phi_a - rb_b*phi_b",
-        &[],
-    );
-    t.output("mesh.te", Real, "m", "static transmission error e", &[]);
-    t.output(
-        "mesh.force",
-        Real,
-        "N",
-        "mesh force on the line of action",
-        &[],
-    );
-    t.output("mesh.k", Real, "N/m", "current mesh stiffness", &[]);
-    t.output(
-        "energy.stored",
-        Real,
-        "J",
-        "kinetic + mesh spring energy",
-        &[],
-    );
-    t.output(
-        "energy.dissipated",
-        Real,
-        "J",
-        "energy dissipated by mesh damping",
-        &[],
-    );
-    t.output("energy.input", Real, "J", "work of the flange torques", &[]);
-    t.output(
-        "energy.excitation",
-        Real,
-        "J",
-        "work of transmission error and stiffness variation",
-        &[],
-    );
-    t.output(
-        "mesh.contact",
-        Integer,
-        "",
-        "1 drive flank, 0 gap, -1 back flank",
-        &[],
-    );
-    t.output("mesh.impacts", Integer, "", "count of contact onsets", &[]);
-    t.output(
-        "solver.steps",
-        Integer,
-        "",
-        "accepted internal solver steps",
-        &[],
-    );
-    t.output(
-        "solver.rhsEvaluations",
-        Integer,
-        "",
-        "right-hand-side evaluations",
-        &[],
-    );
-    t.parameter("J_a", Real, defaults::J_A, "kg.m2", "pinion inertia");
-    t.parameter("J_b", Real, defaults::J_B, "kg.m2", "wheel inertia");
-    t.parameter("rb_a", Real, defaults::RB_A, "m", "pinion base radius");
-    t.parameter("rb_b", Real, defaults::RB_B, "m", "wheel base radius");
-    t.parameter("z_a", Integer, 14.0, "", "pinion teeth");
-    t.parameter("z_b", Integer, 85.0, "", "wheel teeth");
-    t.parameter(
-        "backlash",
-        Real,
-        defaults::BACKLASH,
-        "m",
-        "total backlash on the line of action (half gap b = backlash/2)",
-    );
-    t.parameter(
-        "mesh.d",
-        Real,
-        defaults::D,
-        "N.s/m",
-        "mesh damping in contact",
-    );
-    t.parameter(
-        "mesh.d_gap",
-        Real,
-        0.0,
-        "N.s/m",
-        "damping in the backlash gap (oil film)",
-    );
-    t.parameter(
-        "mesh.noPulling",
-        Boolean,
-        1.0,
-        "",
-        "contact force never pulls the teeth together (Modelica ElastoBacklash)",
-    );
-    t.choice("excitation", 1, EXCITATION, "mesh excitation");
-    t.parameter(
-        "w_ref",
-        Real,
-        defaults::W_REF,
-        "rad/s",
-        "reference pinion speed of the time-driven excitation",
-    );
-    t.parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0");
-    t.choice(
-        "mesh.stiffnessModel",
-        2,
-        STIFFNESS_MODELS,
-        "mesh stiffness model",
-    );
-    t.parameter(
-        "mesh.k_mean",
-        Real,
-        defaults::K_MEAN,
-        "N/m",
-        "mean mesh stiffness (models 1, 2)",
-    );
-    t.parameter(
-        "mesh.contactRatio",
-        Real,
-        defaults::EPS,
-        "1",
-        "contact ratio, 1 <= eps < 2 (models 3, 4)",
-    );
-    t.parameter(
-        "mesh.k_min",
-        Real,
-        defaults::K_MIN,
-        "N/m",
-        "single-pair stiffness (models 3, 4)",
-    );
-    t.parameter(
-        "mesh.k_max",
-        Real,
-        defaults::K_MAX,
-        "N/m",
-        "two-pair stiffness (models 3, 4)",
-    );
-    t.parameter(
-        "mesh.rampFraction",
-        Real,
-        0.1,
-        "1",
-        "ramp width as a fraction of a mesh cycle (model 4)",
-    );
-    t.parameter("phi_a_start", Real, 0.0, "rad", "initial pinion angle");
-    t.parameter("w_a_start", Real, 0.0, "rad/s", "initial pinion speed");
-    t.parameter("delta_start", Real, 0.0, "m", "initial mesh deflection");
-    t.parameter(
-        "startInEquilibrium",
-        Boolean,
-        0.0,
-        "",
-        "start at the static equilibrium deflection under the start torques, teeth following the TE",
-    );
-    t.parameter("rtol", Real, 1e-8, "1", "solver relative tolerance");
-    t.parameter("maxStep", Real, 1e-4, "s", "largest internal solver step");
-    for j in 1..=N_HARMONICS {
-        let k = if j == 1 { defaults::K_COS1 } else { 0.0 };
-        t.parameter(
-            &format!("mesh.k_cos[{j}]"),
-            Real,
-            k,
-            "N/m",
-            &format!("cosine coefficient of harmonic {j}"),
-        );
+/// The two torque inputs (the direct feedthrough of the accelerations).
+const TORQUES: &[u32] = &[vr::TAU_A, vr::TAU_B];
+const fn k_cos_start(j: u32) -> f64 {
+    if j == 1 {
+        defaults::K_COS1
+    } else {
+        0.0
     }
-    for j in 1..=N_HARMONICS {
-        t.parameter(
-            &format!("mesh.k_sin[{j}]"),
-            Real,
-            0.0,
-            "N/m",
-            &format!("sine coefficient of harmonic {j}"),
-        );
-    }
-    for j in 1..=N_TE {
-        let a = if j == 1 { 1e-5 } else { 0.0 };
-        t.parameter(
-            &format!("te.amplitude[{j}]"),
-            Real,
-            a,
-            "m",
-            &format!("transmission error amplitude {j}"),
-        );
-    }
-    for j in 1..=N_TE {
-        t.parameter(
-            &format!("te.order[{j}]"),
-            Real,
-            14.0 * j as f64,
-            "1",
-            &format!("order {j} per pinion revolution"),
-        );
-    }
-    for j in 1..=N_TE {
-        t.parameter(
-            &format!("te.phase[{j}]"),
-            Real,
-            0.0,
-            "rad",
-            &format!("phase of transmission error {j}"),
-        );
-    }
-    debug_assert_eq!(t.rows.len() as u32, vr::COUNT);
-    t.rows
 }
+const fn te_amplitude_start(j: u32) -> f64 {
+    if j == 1 {
+        1e-5
+    } else {
+        0.0
+    }
+}
+
+/// The variable table, static data (row `i` has value reference `i`, see [`vr`]).
+static TABLE: [Variable; vr::COUNT as usize] = {
+    use table::{choice, input, output, parameter};
+    use Kind::*;
+    table::join(&[
+        &[
+            input("flange_a.tau", "N.m", "torque the outside applies to the pinion"),
+            input("flange_b.tau", "N.m", "torque the outside applies to the wheel"),
+            output("flange_a.phi", Real, "rad", "pinion angle", &[]),
+            output("flange_b.phi", Real, "rad", "wheel angle", &[]),
+            output("flange_a.w", Real, "rad/s", "pinion speed", &[]),
+            output("flange_b.w", Real, "rad/s", "wheel speed", &[]),
+            output("flange_a.a", Real, "rad/s2", "pinion acceleration", TORQUES),
+            output("flange_b.a", Real, "rad/s2", "wheel acceleration", TORQUES),
+            output("mesh.delta", Real, "m", "mesh deflection rb_a*phi_a - rb_b*phi_b", &[]),
+            output("mesh.te", Real, "m", "static transmission error e", &[]),
+            output("mesh.force", Real, "N", "mesh force on the line of action", &[]),
+            output("mesh.k", Real, "N/m", "current mesh stiffness", &[]),
+            output("energy.stored", Real, "J", "kinetic + mesh spring energy", &[]),
+            output("energy.dissipated", Real, "J", "energy dissipated by mesh damping", &[]),
+            output("energy.input", Real, "J", "work of the flange torques", &[]),
+            output(
+                "energy.excitation",
+                Real,
+                "J",
+                "work of transmission error and stiffness variation",
+                &[],
+            ),
+            output("mesh.contact", Integer, "", "1 drive flank, 0 gap, -1 back flank", &[]),
+            output("mesh.impacts", Integer, "", "count of contact onsets", &[]),
+            output("solver.steps", Integer, "", "accepted internal solver steps", &[]),
+            output("solver.rhsEvaluations", Integer, "", "right-hand-side evaluations", &[]),
+            parameter("J_a", Real, defaults::J_A, "kg.m2", "pinion inertia"),
+            parameter("J_b", Real, defaults::J_B, "kg.m2", "wheel inertia"),
+            parameter("rb_a", Real, defaults::RB_A, "m", "pinion base radius"),
+            parameter("rb_b", Real, defaults::RB_B, "m", "wheel base radius"),
+            parameter("z_a", Integer, 14.0, "", "pinion teeth"),
+            parameter("z_b", Integer, 85.0, "", "wheel teeth"),
+            parameter(
+                "backlash",
+                Real,
+                defaults::BACKLASH,
+                "m",
+                "total backlash on the line of action (half gap b = backlash/2)",
+            ),
+            parameter("mesh.d", Real, defaults::D, "N.s/m", "mesh damping in contact"),
+            parameter(
+                "mesh.d_gap",
+                Real,
+                0.0,
+                "N.s/m",
+                "damping in the backlash gap (oil film)",
+            ),
+            parameter(
+                "mesh.noPulling",
+                Boolean,
+                1.0,
+                "",
+                "contact force never pulls the teeth together (Modelica ElastoBacklash)",
+            ),
+            choice("excitation", 1, EXCITATION, "mesh excitation"),
+            parameter(
+                "w_ref",
+                Real,
+                defaults::W_REF,
+                "rad/s",
+                "reference pinion speed of the time-driven excitation",
+            ),
+            parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0"),
+            choice("mesh.stiffnessModel", 2, STIFFNESS_MODELS, "mesh stiffness model"),
+            parameter(
+                "mesh.k_mean",
+                Real,
+                defaults::K_MEAN,
+                "N/m",
+                "mean mesh stiffness (models 1, 2)",
+            ),
+            parameter(
+                "mesh.contactRatio",
+                Real,
+                defaults::EPS,
+                "1",
+                "contact ratio, 1 <= eps < 2 (models 3, 4)",
+            ),
+            parameter(
+                "mesh.k_min",
+                Real,
+                defaults::K_MIN,
+                "N/m",
+                "single-pair stiffness (models 3, 4)",
+            ),
+            parameter(
+                "mesh.k_max",
+                Real,
+                defaults::K_MAX,
+                "N/m",
+                "two-pair stiffness (models 3, 4)",
+            ),
+            parameter(
+                "mesh.rampFraction",
+                Real,
+                0.1,
+                "1",
+                "ramp width as a fraction of a mesh cycle (model 4)",
+            ),
+            parameter("phi_a_start", Real, 0.0, "rad", "initial pinion angle"),
+            parameter("w_a_start", Real, 0.0, "rad/s", "initial pinion speed"),
+            parameter("delta_start", Real, 0.0, "m", "initial mesh deflection"),
+            parameter(
+                "startInEquilibrium",
+                Boolean,
+                0.0,
+                "",
+                "start at the static equilibrium deflection under the start torques, teeth following the TE",
+            ),
+            parameter("rtol", Real, 1e-8, "1", "solver relative tolerance"),
+            parameter("maxStep", Real, 1e-4, "s", "largest internal solver step"),
+        ],
+        &crate::indexed!(
+            parameter,
+            "mesh.k_cos",
+            [1 2 3 4 5 6 7 8],
+            |j| (Real, k_cos_start(j), "N/m"),
+            "cosine coefficient of harmonic"
+        ),
+        &crate::indexed!(
+            parameter,
+            "mesh.k_sin",
+            [1 2 3 4 5 6 7 8],
+            |j| (Real, 0.0, "N/m"),
+            "sine coefficient of harmonic"
+        ),
+        &crate::indexed!(
+            parameter,
+            "te.amplitude",
+            [1 2 3 4 5 6 7 8],
+            |j| (Real, te_amplitude_start(j), "m"),
+            "transmission error amplitude"
+        ),
+        &crate::indexed!(
+            parameter,
+            "te.order",
+            [1 2 3 4 5 6 7 8],
+            |j| (Real, 14.0 * j as f64, "1"),
+            "order per pinion revolution of transmission error"
+        ),
+        &crate::indexed!(
+            parameter,
+            "te.phase",
+            [1 2 3 4 5 6 7 8],
+            |j| (Real, 0.0, "rad"),
+            "phase of transmission error"
+        ),
+    ])
+};
 
 /// Discrete state held fixed during an integration step.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -694,7 +638,7 @@ fn param(values: &[f64], v: u32) -> f64 {
 }
 
 fn name(v: u32) -> &'static str {
-    &GearStage::variables()[v as usize].name
+    TABLE[v as usize].name
 }
 
 fn positive(values: &[f64], v: u32) -> Result<f64, ModelError> {
@@ -838,8 +782,7 @@ impl Model for GearStage {
         "Spur-gear stage: backlash, time-varying mesh stiffness, transmission error and mesh damping";
 
     fn variables() -> &'static [Variable] {
-        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-        TABLE.get_or_init(build_table)
+        &TABLE
     }
 
     fn initialize(

@@ -29,9 +29,13 @@ pub enum Variability {
 }
 
 /// One row of a model's variable table. Value references are the row index.
-#[derive(Clone, Debug, PartialEq)]
+///
+/// Tables are static data (`static TABLE: [Variable; N] = table::join(...)`), built at
+/// compile time by the `const fn`s of [`table`]: nothing is allocated when the library is
+/// loaded or a model first used, so loading and unloading the library leaks nothing.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Variable {
-    pub name: String,
+    pub name: &'static str,
     pub vr: u32,
     pub kind: Kind,
     pub causality: Causality,
@@ -39,13 +43,29 @@ pub struct Variable {
     /// Start value (parameters and inputs); Booleans as 0/1.
     pub start: Option<f64>,
     pub unit: &'static str,
-    pub description: String,
+    pub description: &'static str,
     /// For outputs: the inputs (value references) it depends on directly.
-    pub depends_on: Vec<u32>,
+    pub depends_on: &'static [u32],
     /// For Integer choices: the allowed values and their meaning (written as min/max and
     /// in the description; checked by `fmi2SetInteger`). FMI 2.0 Enumerations would say
     /// this more directly, but libcosim ignores Enumeration variables, so choices are Integers.
     pub choices: &'static [(i32, &'static str)],
+}
+
+impl Variable {
+    /// The description as written to the modelDescription: for choices, followed by the list
+    /// of allowed values (`"mesh stiffness model: 1 constant, 2 Fourier"`).
+    pub fn full_description(&self) -> String {
+        if self.choices.is_empty() {
+            return self.description.to_string();
+        }
+        let list: Vec<String> = self
+            .choices
+            .iter()
+            .map(|(v, n)| format!("{v} {n}"))
+            .collect();
+        format!("{}: {}", self.description, list.join(", "))
+    }
 }
 
 /// An input signal, extrapolated by its derivatives (FMI `canInterpolateInputs`):
@@ -156,114 +176,4 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     fn output_derivative(&self, vr: u32, order: i32, inputs: &[InputSignal]) -> Option<f64>;
 }
 
-/// Helper to build variable tables with value reference = row index.
-#[derive(Default)]
-pub struct TableBuilder {
-    pub rows: Vec<Variable>,
-}
-
-impl TableBuilder {
-    #[allow(clippy::too_many_arguments)]
-    fn push(
-        &mut self,
-        name: &str,
-        kind: Kind,
-        causality: Causality,
-        variability: Variability,
-        start: Option<f64>,
-        unit: &'static str,
-        description: &str,
-    ) -> u32 {
-        let vr = self.rows.len() as u32;
-        self.rows.push(Variable {
-            name: name.to_string(),
-            vr,
-            kind,
-            causality,
-            variability,
-            start,
-            unit,
-            description: description.to_string(),
-            depends_on: Vec::new(),
-            choices: &[],
-        });
-        vr
-    }
-
-    pub fn input(&mut self, name: &str, unit: &'static str, description: &str) -> u32 {
-        self.push(
-            name,
-            Kind::Real,
-            Causality::Input,
-            Variability::Continuous,
-            Some(0.0),
-            unit,
-            description,
-        )
-    }
-
-    pub fn output(
-        &mut self,
-        name: &str,
-        kind: Kind,
-        unit: &'static str,
-        description: &str,
-        depends_on: &[u32],
-    ) -> u32 {
-        let variability = if kind == Kind::Real {
-            Variability::Continuous
-        } else {
-            Variability::Discrete
-        };
-        let vr = self.push(
-            name,
-            kind,
-            Causality::Output,
-            variability,
-            None,
-            unit,
-            description,
-        );
-        self.rows[vr as usize].depends_on = depends_on.to_vec();
-        vr
-    }
-
-    /// An Integer parameter that selects one of `choices`; the description lists them.
-    pub fn choice(
-        &mut self,
-        name: &str,
-        start: i32,
-        choices: &'static [(i32, &'static str)],
-        description: &str,
-    ) -> u32 {
-        let list: Vec<String> = choices.iter().map(|(v, n)| format!("{v} {n}")).collect();
-        let vr = self.parameter(
-            name,
-            Kind::Integer,
-            start as f64,
-            "",
-            &format!("{description}: {}", list.join(", ")),
-        );
-        self.rows[vr as usize].choices = choices;
-        vr
-    }
-
-    pub fn parameter(
-        &mut self,
-        name: &str,
-        kind: Kind,
-        start: f64,
-        unit: &'static str,
-        description: &str,
-    ) -> u32 {
-        self.push(
-            name,
-            kind,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(start),
-            unit,
-            description,
-        )
-    }
-}
+pub mod table;

@@ -27,7 +27,7 @@ fn table_value_references_are_row_indices_and_names_unique() {
     let mut names = std::collections::HashSet::new();
     for (i, v) in t.iter().enumerate() {
         assert_eq!(v.vr as usize, i);
-        assert!(names.insert(v.name.clone()), "duplicate {}", v.name);
+        assert!(names.insert(v.name), "duplicate {}", v.name);
     }
     assert_eq!(t[vr::K_COS as usize].name, "mesh.k_cos[1]");
     assert_eq!(t[vr::TE_PHASE as usize + 7].name, "te.phase[8]");
