@@ -363,6 +363,10 @@
     <ScalarVariable name="te.phase[8]" valueReference="84" description="phase of transmission error 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="solver.method" valueReference="85" description="Runge-Kutta pair of the internal solver: 1 DOPRI5: Dormand-Prince 5(4), for rtol &gt;= 1e-9, 2 DOP853: Dormand-Prince 8(5,3), for rtol &lt; 1e-9" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

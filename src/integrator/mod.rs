@@ -13,8 +13,34 @@
 //!   integrates across a kink.
 //! * Internal steps do not depend on where the caller asks for output: [`Integrator::advance`]
 //!   with `clip = false` runs past the requested time and answers from the dense output.
+//! * [`Method::Dop853`] swaps the step for Dormand–Prince 8(5,3) with its 7th-order dense
+//!   output ([`dop853`]) and the step-size exponent for `-1/8`; everything else (error
+//!   control, events, rollback) is shared. [`Method::Dopri5`] is the default.
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
+
+mod dop853;
+
+/// The Runge–Kutta pair.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Method {
+    /// Dormand–Prince 5(4), 6 RHS evaluations per step, 4th-order dense output.
+    #[default]
+    Dopri5,
+    /// Dormand–Prince 8(5,3), 15 RHS evaluations per step, 7th-order dense output.
+    Dop853,
+}
+
+impl Method {
+    /// Exponent of the step-size factor `0.9*err^exponent`.
+    #[inline]
+    fn exponent(self) -> f64 {
+        match self {
+            Method::Dopri5 => -0.2,
+            Method::Dop853 => dop853::ERROR_EXPONENT,
+        }
+    }
+}
 
 /// Most indicators a system may use in one mode.
 pub const MAX_INDICATORS: usize = 8;
@@ -98,16 +124,25 @@ impl std::fmt::Display for IntegrationError {
 struct Dense<const N: usize, M> {
     t0: f64,
     h: f64,
-    r: [SVector<f64, N>; 5],
+    r: Coefficients<N>,
     mode: M,
+}
+
+/// Dense-output polynomial of either pair.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+enum Coefficients<const N: usize> {
+    Dopri5([SVector<f64, N>; 5]),
+    Dop853([SVector<f64, N>; 8]),
 }
 
 impl<const N: usize, M> Dense<N, M> {
     fn eval(&self, t: f64) -> SVector<f64, N> {
         let th = (t - self.t0) / self.h;
         let th1 = 1.0 - th;
-        let r = &self.r;
-        r[0] + (r[1] + (r[2] + (r[3] + r[4] * th1) * th) * th1) * th
+        match &self.r {
+            Coefficients::Dopri5(r) => r[0] + (r[1] + (r[2] + (r[3] + r[4] * th1) * th) * th1) * th,
+            Coefficients::Dop853(r) => dop853::eval(r, th),
+        }
     }
 }
 
@@ -138,6 +173,9 @@ pub struct Integrator<const N: usize, M> {
     dense: Option<Dense<N, M>>,
     pub stats: Stats,
     events_here: u32,
+    /// The Runge–Kutta pair (set before the first step).
+    #[serde(default)]
+    pub method: Method,
 }
 
 // Dormand–Prince 5(4) coefficients.
@@ -209,6 +247,7 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             dense: None,
             stats,
             events_here: 0,
+            method: Method::Dopri5,
         }
     }
 
@@ -260,7 +299,7 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         let h1 = if d1.max(d2) <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
-            (0.01 / d1.max(d2)).powf(0.2)
+            (0.01 / d1.max(d2)).powf(-self.method.exponent())
         };
         (100.0 * h0).min(h1).min(self.max_step)
     }
@@ -311,7 +350,7 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             }
             if err > 1.0 {
                 self.stats.rejected += 1;
-                let fac = (0.9 * err.powf(-0.2)).max(0.2);
+                let fac = (0.9 * err.powf(self.method.exponent())).max(0.2);
                 self.h = h * fac;
                 if self.h < 1e-14 * t.abs().max(1e-3) {
                     return Err(IntegrationError::StepSizeTooSmall { t, h: self.h });
@@ -320,7 +359,7 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             }
             let dense = st.dense;
             let fac = if err > 0.0 {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                (0.9 * err.powf(self.method.exponent())).clamp(0.2, 5.0)
             } else {
                 5.0
             };
@@ -400,7 +439,7 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         Ok(())
     }
 
-    /// One DOPRI5 step of size `h` from `(t, y)` with `f1 = f(t, y)`, ending at `t_new`
+    /// One step of the pair `self.method` (DOPRI5 below) of size `h` from `(t, y)` with `f1 = f(t, y)`, ending at `t_new`
     /// (`t + h`, or exactly the target when clipped).
     fn step<S: System<N, Mode = M>>(
         &mut self,
@@ -411,6 +450,22 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         h: f64,
         t_new: f64,
     ) -> Step<N, M> {
+        if self.method == Method::Dop853 {
+            let (y_new, f_new, err, r) =
+                dop853::step(sys, &self.mode, t, y, f1, h, t_new, &self.rtol, &self.atol);
+            self.stats.rhs_evals += dop853::RHS_PER_STEP;
+            return Step {
+                y_new,
+                f_new,
+                err,
+                dense: Dense {
+                    t0: t,
+                    h,
+                    r: Coefficients::Dop853(r),
+                    mode: self.mode,
+                },
+            };
+        }
         let (y, f1) = (*y, *f1);
         let mode = self.mode;
         let k2 = sys.rhs(&mode, t + C2 * h, &(y + f1 * (A21 * h)));
@@ -441,13 +496,13 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         let dense = Dense {
             t0: t,
             h,
-            r: [
+            r: Coefficients::Dopri5([
                 y,
                 ydiff,
                 bspl,
                 ydiff - k7 * h - bspl,
                 (f1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
-            ],
+            ]),
             mode,
         };
         Step {

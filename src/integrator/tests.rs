@@ -140,3 +140,65 @@ fn rollback_restores_mode_and_state_inside_last_step() {
     assert_eq!(it.mode, m);
     assert!((y[0] - (1.0 - 0.5 * 9.81 * 0.09)).abs() < 1e-9);
 }
+
+/// DOP853: the oscillator against its closed form, at the step ends and on the dense output
+/// between them, with fewer steps than DOPRI5 at the same tight tolerance.
+#[test]
+fn dop853_matches_closed_form_with_fewer_steps() {
+    let w = 2.0 * std::f64::consts::PI * 50.0;
+    let sys = Osc(w);
+    let run = |method: Method| {
+        let mut it = Integrator::new(
+            &sys,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            (),
+            atol2(1e-12),
+            atol2(1e-14),
+            1.0,
+        );
+        it.method = method;
+        let mut worst: f64 = 0.0;
+        for i in 1..=300 {
+            // Output times off the step grid: answered from the dense output.
+            let t = i as f64 * 0.7e-3;
+            it.advance(&sys, t, false).unwrap();
+            let (y, _) = it.state_at(t);
+            worst = worst.max((y[0] - (w * t).cos()).abs());
+            worst = worst.max((y[1] + w * (w * t).sin()).abs() / w);
+        }
+        (worst, it.stats.steps)
+    };
+    let (err8, steps8) = run(Method::Dop853);
+    let (err5, steps5) = run(Method::Dopri5);
+    assert!(err8 < 2e-10, "DOP853 error {err8:e}");
+    assert!(err5 < 2e-10, "DOPRI5 error {err5:e}");
+    assert!(
+        3 * steps8 < steps5,
+        "DOP853 {steps8} steps, DOPRI5 {steps5}"
+    );
+}
+
+/// DOP853 with events: the bouncing ball's impact times match the closed form.
+#[test]
+fn dop853_locates_impacts() {
+    let sys = Ball;
+    let mut it = Integrator::new(
+        &sys,
+        0.0,
+        Vector2::new(1.0, 0.0),
+        0u32,
+        atol2(1e-10),
+        atol2(1e-12),
+        1.0,
+    );
+    it.method = Method::Dop853;
+    it.advance(&sys, 2.0, true).unwrap();
+    // Elastic bounces from 1 m: first impact at sqrt(2/g), then every 2 sqrt(2/g).
+    let t1 = (2.0 / 9.81f64).sqrt();
+    let n = ((2.0 - t1) / (2.0 * t1)).floor() as u32 + 1;
+    assert_eq!(it.mode, n);
+    let tau = (2.0 - t1) - (n - 1) as f64 * 2.0 * t1; // time since the last impact
+    let h = 9.81 * t1 * tau - 0.5 * 9.81 * tau * tau;
+    assert!((it.y[0] - h).abs() < 1e-8, "{} vs {h}", it.y[0]);
+}

@@ -19,7 +19,7 @@
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
 use super::{table, InputSignal, Kind, Model, ModelError, Variable};
-use crate::integrator::{Integrator, System, MAX_INDICATORS};
+use crate::integrator::{Integrator, Method, System, MAX_INDICATORS};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::harmonics::Harmonics;
 use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
@@ -84,7 +84,8 @@ pub mod vr {
     pub const TE_AMPLITUDE: u32 = 61;
     pub const TE_ORDER: u32 = 69;
     pub const TE_PHASE: u32 = 77;
-    pub const COUNT: u32 = 85;
+    pub const SOLVER_METHOD: u32 = 85;
+    pub const COUNT: u32 = 86;
 }
 
 const N: usize = 7;
@@ -121,6 +122,11 @@ mod defaults {
 const EXCITATION: &[(i32, &str)] = &[
     (1, "angle-driven (phase follows phi_a)"),
     (2, "time-driven (phi_a -> w_ref*t)"),
+];
+/// `solver.method` choices.
+const SOLVER_METHODS: &[(i32, &str)] = &[
+    (1, "DOPRI5: Dormand-Prince 5(4), for rtol >= 1e-9"),
+    (2, "DOP853: Dormand-Prince 8(5,3), for rtol < 1e-9"),
 ];
 /// `mesh.stiffnessModel` choices.
 const STIFFNESS_MODELS: &[(i32, &str)] = &[
@@ -300,6 +306,12 @@ static TABLE: [Variable; vr::COUNT as usize] = {
             |j| (Real, 0.0, "rad"),
             "phase of transmission error"
         ),
+        &[choice(
+            "solver.method",
+            1,
+            SOLVER_METHODS,
+            "Runge-Kutta pair of the internal solver",
+        )],
     ])
 };
 
@@ -627,11 +639,15 @@ pub struct GearStage {
     integ: Integrator<N, Mode>,
     /// Current communication time \[s\].
     t: f64,
-    /// Outputs at `t` for the inputs in `sys` (vr 2..=19).
-    out: Vec<f64>,
+    /// Outputs at `t` for the inputs in `sys` (vr 2..=19); an array, so that `do_step`
+    /// allocates nothing.
+    out: [f64; N_OUT],
     /// Mode at the start of the last step (for `logEvents`).
     mode_before: Mode,
 }
+
+/// Number of outputs (vr 2..=19).
+const N_OUT: usize = (vr::RHS_EVALS - vr::PHI_A + 1) as usize;
 
 fn param(values: &[f64], v: u32) -> f64 {
     values[v as usize]
@@ -744,7 +760,7 @@ impl GearStage {
         }
     }
 
-    fn outputs(&self, inputs: &[InputSignal]) -> Vec<f64> {
+    fn outputs(&self, inputs: &[InputSignal]) -> [f64; N_OUT] {
         let sys = self.system_with(inputs);
         let (y, mode) = self.integ.state_at(self.t);
         let v = sys.eval(&mode, self.t, &y);
@@ -752,7 +768,7 @@ impl GearStage {
         let stored = 0.5 * (s.j_a * y[W] * y[W] + s.j_b * v.w_b * v.w_b + v.k * v.g * v.g);
         let st = &self.integ.stats;
         let sat = |n: u64| n.min(i32::MAX as u64) as f64;
-        vec![
+        [
             y[PHI],
             (s.rb_a * y[PHI] - y[DELTA]) / s.rb_b,
             y[W],
@@ -909,12 +925,23 @@ impl Model for GearStage {
         let e_ref = (0.5 * k_ref * l * l).max(0.5 * (j_a + j_b * (rb_a / rb_b).powi(2)) * w0 * w0);
         let nominal = State::from([1.0, w0.abs().max(1.0), l, l * w_n, e_ref, e_ref, e_ref]);
         let rel = State::from([rtol, rtol, 0.0, 0.0, rtol, rtol, rtol]);
-        let integ = Integrator::new(&sys, t0, y, mode, rel, nominal * rtol, max_step);
+        let method = match param(values, vr::SOLVER_METHOD) {
+            m if m == 1.0 => Method::Dopri5,
+            m if m == 2.0 => Method::Dop853,
+            m => {
+                return Err(ModelError::var(
+                    "solver.method",
+                    format!("must be 1 (DOPRI5) or 2 (DOP853), got {m}"),
+                ))
+            }
+        };
+        let mut integ = Integrator::new(&sys, t0, y, mode, rel, nominal * rtol, max_step);
+        integ.method = method;
         let mut gs = GearStage {
             sys,
             integ,
             t: t0,
-            out: Vec::new(),
+            out: [0.0; N_OUT],
             mode_before: mode,
         };
         gs.out = gs.outputs(inputs);
