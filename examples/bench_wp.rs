@@ -13,42 +13,13 @@
 #[path = "../tests/common/master.rs"]
 #[allow(dead_code)]
 mod master;
+#[path = "../tests/common/peer.rs"]
+mod peer;
 use gearfmu::models::gear_stage::{vr, GearStage};
 use gearfmu::models::{InputSignal, Model};
+use peer::{case, Case};
 use std::io::Write;
 use std::time::Instant;
-
-struct Case {
-    values: Vec<f64>,
-    inputs: Vec<InputSignal>,
-    stop: f64,
-    step: f64,
-}
-
-fn case(path: &str) -> Case {
-    let (stop, step, params) = master::scenario(path);
-    let table = GearStage::variables();
-    let mut values: Vec<f64> = table.iter().map(|v| v.start.unwrap_or(0.0)).collect();
-    let mut inputs = vec![InputSignal::default(); 2];
-    for (k, v) in &params {
-        let i = table
-            .iter()
-            .position(|r| r.name == k)
-            .unwrap_or_else(|| panic!("unknown variable {k}"));
-        values[i] = *v;
-        match k.as_str() {
-            "flange_a.tau" => inputs[0].value = *v,
-            "flange_b.tau" => inputs[1].value = *v,
-            _ => {}
-        }
-    }
-    Case {
-        values,
-        inputs,
-        stop,
-        step,
-    }
-}
 
 #[derive(Default)]
 struct Counts {
@@ -62,7 +33,10 @@ struct Counts {
 #[inline(never)]
 fn run_case(c: &Case, w_sync: f64, traj: &mut [[f64; 6]]) -> Counts {
     let mut inputs = c.inputs.clone();
-    let (t_r, w_r) = (c.values[vr::TAU_A as usize], c.values[vr::W_A_START as usize]);
+    let (t_r, w_r) = (
+        c.values[vr::TAU_A as usize],
+        c.values[vr::W_A_START as usize],
+    );
     let motor = |w: f64| t_r * (w_sync - w) / (w_sync - w_r);
     if w_sync > 0.0 {
         inputs[0].value = motor(w_r);
@@ -99,10 +73,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     match args.get(1).map(String::as_str) {
         Some("params") => {
-            let c = case(&args[2]);
-            for (row, v) in GearStage::variables().iter().zip(&c.values) {
-                println!("{} {v:e}", row.name);
-            }
+            print!("{}", peer::peer_params(&case(&args[2])));
         }
         Some("run") => {
             let mut c = case(&args[2]);
@@ -111,14 +82,7 @@ fn main() {
                 "dop853" => 2.0,
                 m => panic!("method must be dopri5 or dop853, got {m}"),
             };
-            let vr_method = GearStage::variables()
-                .iter()
-                .position(|r| r.name == "solver.method");
-            match vr_method {
-                Some(i) => c.values[i] = method,
-                None if method == 1.0 => {}
-                None => panic!("this build has no solver.method"),
-            }
+            peer::set(&mut c, "solver.method", method);
             c.values[vr::RTOL as usize] = args[4].parse().unwrap();
             let w_sync: f64 = args[5].parse().unwrap();
             let repeats: usize = args[6].parse().unwrap();

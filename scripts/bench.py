@@ -1,100 +1,341 @@
-"""Benchmark report (not a test): gearfmu through the Rust master and fmpy, against a peer on
-the same work: scipy's solve_ivp integrating the same equations (tests/python/reference.py)
-at the same tolerance. Prints a table with ratios measured in this one run and writes
-out/bench.csv, out/bench.md and out/bench.png."""
+"""Benchmark report (not a test): work-precision of GearStage against a compiled SUNDIALS
+peer (scripts/peer/gear_peer.c: the same equations in C, CVODE Adams and BDF, ARKODE explicit
+RK, rootfinding on the contact and noPulling switching functions, restart at each root).
+
+For every scenario, method and rtol in 1e-4..1e-12: the error of the mesh force against a
+reference (ARKODE Fehlberg 8(7) at rtol 1e-13), the wall time (best of several runs in one
+process) and the instruction count (valgrind --tool=callgrind, only inside the simulation).
+Ratios "gearfmu / best peer" at equal error 1e-6 and 1e-9 come from log-log interpolation of
+the curves. Also: the energy drift of an undamped free rattle per method, cost against
+simulated time (0.1, 1, 10 s), and the FMI-layer overhead. Writes out/bench.md, out/bench.png
+and out/bench.csv. The peer's physics is checked against the FMU (cargo test --test
+sundials_peer) before anything is timed.
+"""
+import concurrent.futures
+import math
+import os
 import pathlib
+import platform
+import re
 import subprocess
 import sys
+import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "python"))
-import fmpy  # noqa: E402
-import numpy as np  # noqa: E402
-from conftest import GEARSTAGE, read_scenario  # noqa: E402
-from reference import fmu_defaults, seed003_rated  # noqa: E402
+OUT = ROOT / "out"
+WORK = OUT / "bench"
+OURS = ROOT / "target/release/examples/bench_wp"
+OURS_METHODS = ["dopri5", "dop853"]
+PEER_METHODS = ["cvode-adams", "cvode-bdf", "arkode-dp5", "arkode-f78"]
+LABEL = {
+    "dopri5": "gearfmu DOPRI5",
+    "dop853": "gearfmu DOP853",
+    "cvode-adams": "CVODE Adams",
+    "cvode-bdf": "CVODE BDF",
+    "arkode-dp5": "ARKODE DP5(4)",
+    "arkode-f78": "ARKODE Fehlberg 8(7)",
+}
+RTOLS = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
+CG_RTOLS = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]
+REF = ("arkode-f78", 1e-13)
+TARGETS = [1e-6, 1e-9]
+W_REF = 151.84364492350667
+RATED = {"w_a_start": W_REF, "startInEquilibrium": 1,
+         "flange_a.tau": 79.02866139735492, "flange_b.tau": -479.8168727696548}
+SCENARIOS = {
+    "rated": dict(stop=0.1, step=1e-4, w_sync=0.0, params=RATED,
+                  desc="seed 003 rated load (12 kW, 1450 rpm), 0.1 s at 1e-4 s: smooth, no impacts"),
+    "rattle": dict(stop=0.1, step=1e-4, w_sync=0.0,
+                   params={**RATED, "flange_a.tau": 3.9514330698677465,
+                           "flange_b.tau": -23.990843638482744, "te.amplitude[1]": 5e-5},
+                   desc="5 % load, 50 um TE: rattle on both flanks, 0.1 s at 1e-4 s"),
+    "coupled-1e-4": dict(stop=0.05, step=1e-4, w_sync=1.02 * W_REF, params=RATED,
+                         desc="rated, pinion torque from a motor law at every step of 1e-4 s, 0.05 s"),
+    "coupled-1e-5": dict(stop=0.02, step=1e-5, w_sync=1.02 * W_REF, params=RATED,
+                         desc="rated, pinion torque from a motor law at every step of 1e-5 s, 0.02 s"),
+}
+ENERGY = dict(stop=0.1, step=1e-4, w_sync=0.0,
+              params={"mesh.stiffnessModel": 1, "te.amplitude[1]": 0.0, "mesh.d": 0.0,
+                      "mesh.noPulling": 0, "delta_start": 1.1e-4},
+              desc="undamped free rattle: no torque, constant stiffness, no TE, d = 0, start 10 um into the drive flank")
+LONG_STOPS = [0.1, 1.0, 10.0]
 
-REPEATS = 5
+
+def log(msg):
+    print(f"[bench {time.strftime('%H:%M:%S')}] {msg}", flush=True)
 
 
-def best_of(n, f, label):
-    best = float("inf")
-    for i in range(n):
-        t0 = time.perf_counter()
-        f()
-        dt = time.perf_counter() - t0
-        best = min(best, dt)
-        print(f"  {label} run {i + 1}/{n}: {dt:.4f} s", flush=True)
-    return best
+def scenario_file(name, sc):
+    path = WORK / f"{name}.txt"
+    lines = [f"stop_time = {sc['stop']}", f"step = {sc['step']}"]
+    lines += [f"{k} = {v!r}" for k, v in sc["params"].items()]
+    path.write_text("\n".join(lines) + "\n")
+    params = WORK / f"{name}.params"
+    params.write_text(subprocess.run([OURS, "params", path], check=True, capture_output=True, text=True).stdout)
+    return path, params
+
+
+def command(method, files, sc, rtol, repeats, traj):
+    scen, params = files
+    if method in OURS_METHODS:
+        return [str(OURS), "run", str(scen), method, f"{rtol:e}", repr(sc["w_sync"]), str(repeats), traj]
+    return [str(PEER), "run", str(params), method, f"{rtol:e}", repr(sc["stop"]), repr(sc["step"]),
+            repr(sc["w_sync"]), str(repeats), traj]
+
+
+def run(method, files, sc, rtol, repeats, traj="-"):
+    out = subprocess.run(command(method, files, sc, rtol, repeats, str(traj)), check=True,
+                         capture_output=True, text=True).stdout
+    return {k: float(v) for k, v in (l.split("=") for l in out.split())}
+
+
+def instructions(method, files, sc, rtol):
+    """Instructions executed inside run_case (valgrind --tool=callgrind)."""
+    with tempfile.TemporaryDirectory() as d:
+        cg = pathlib.Path(d) / "cg.out"
+        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
+                        "--collect-atstart=no", "--toggle-collect=*run_case*"]
+                       + command(method, files, sc, rtol, 1, "-"),
+                       check=True, capture_output=True, text=True)
+        m = re.search(r"^(?:summary|totals): (\d+)", cg.read_text(), re.M)
+        return float(m.group(1))
+
+
+def load_traj(path):
+    import numpy as np
+    return np.loadtxt(path)
+
+
+def force_error(traj, ref):
+    import numpy as np
+    return float(np.max(np.abs(traj[:, 1] - ref[:, 1])) / np.max(np.abs(ref[:, 1])))
+
+
+def at_error(points, target):
+    """Cost at error `target` by log-log interpolation along the curve ordered by rtol
+    (loose to tight); None when the curve does not reach it."""
+    pts = [(e, c) for e, c in points if e > 0 and c > 0]
+    for (e0, c0), (e1, c1) in zip(pts, pts[1:]):
+        if e0 >= target >= e1 and e0 > e1:
+            w = (math.log(target) - math.log(e0)) / (math.log(e1) - math.log(e0))
+            return math.exp(math.log(c0) + w * (math.log(c1) - math.log(c0)))
+    if pts and pts[0][0] <= target:  # already below the target at the loosest rtol
+        return None
+    return None
+
+
+def repeats_for(wall):
+    return 7 if wall < 0.02 else 5 if wall < 0.2 else 3
+
+
+def machine():
+    cpu = "?"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    sund = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "libsundials-dev"],
+                          capture_output=True, text=True).stdout
+    cc = subprocess.run(["cc", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
+    return f"{cpu}, {os.cpu_count()} cores (shared), {platform.system()} {platform.release()}; SUNDIALS {sund} (Debian libsundials-dev), {cc} -O3; {rustc}, release profile"
 
 
 def main():
-    stop, step, sv = read_scenario("seed003_rated")
-    print("[bench] Rust master (fmi crate)", flush=True)
-    out = subprocess.run(
-        ["cargo", "run", "--quiet", "--release", "--example", "bench_master", "--", GEARSTAGE,
-         str(ROOT / "tests/scenarios/seed003_rated.txt"), str(REPEATS)],
-        cwd=ROOT, check=True, capture_output=True, text=True,
-    )
-    sys.stderr.write(out.stderr)
-    rust = {k: float(v) for k, v in (l.split("=") for l in out.stdout.split())}
+    global PEER
+    t_start = time.time()
+    WORK.mkdir(parents=True, exist_ok=True)
+    log("building the work-precision driver and the SUNDIALS peer")
+    subprocess.run(["cargo", "build", "--quiet", "--release", "--example", "bench_wp", "--example", "bench_master"],
+                   cwd=ROOT, check=True)
+    PEER = ROOT / subprocess.run(["bash", ROOT / "scripts/peer/build"], check=True, capture_output=True,
+                                 text=True).stdout.strip()
+    log("physics check of the peer against the FMU (cargo test --release --test sundials_peer)")
+    subprocess.run(["cargo", "test", "--quiet", "--release", "--test", "sundials_peer"], cwd=ROOT, check=True)
 
-    print("[bench] fmpy simulate_fmu", flush=True)
-    outputs = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.w"]
-    t_fmpy = best_of(REPEATS, lambda: fmpy.simulate_fmu(GEARSTAGE, stop_time=stop, output_interval=step, step_size=step, start_values=sv, output=outputs), "fmpy")
+    import numpy as np
+    methods = OURS_METHODS + PEER_METHODS
+    rows = []  # scenario, method, rtol, error, wall, instructions, steps, rhs, impacts
+    curves = {}
+    for name, sc in SCENARIOS.items():
+        files = scenario_file(name, sc)
+        log(f"{name}: reference {LABEL[REF[0]]} at rtol {REF[1]:g}")
+        ref_path = WORK / f"{name}.ref.txt"
+        ref_run = run(REF[0], files, sc, REF[1], 1, ref_path)
+        ref = load_traj(ref_path)
+        check = WORK / f"{name}.check.txt"
+        run("dop853", files, sc, REF[1], 1, check)
+        ref_gap = force_error(load_traj(check), ref)
+        log(f"{name}: reference vs gearfmu DOP853 at {REF[1]:g}: {ref_gap:.2e} of the largest force; "
+            f"{ref_run['impacts']:.0f} impacts")
+        curves[name] = {"ref_gap": ref_gap, "impacts": ref_run["impacts"]}
+        for m in methods:
+            pts = []
+            for rtol in RTOLS:
+                tr = WORK / f"{name}.{m}.{rtol:g}.txt"
+                r1 = run(m, files, sc, rtol, 1, tr)
+                r = run(m, files, sc, rtol, repeats_for(r1["wall"]))
+                err = force_error(load_traj(tr), ref)
+                pts.append(dict(rtol=rtol, err=err, wall=min(r["wall"], r1["wall"]), steps=r["steps"],
+                                rhs=r["rhs"], impacts=r["impacts"], instr=float("nan")))
+            log(f"{name}: {LABEL[m]:22s} err {pts[0]['err']:.1e}..{pts[-1]['err']:.1e}, "
+                f"wall {pts[0]['wall'] * 1e3:.2f}..{pts[-1]['wall'] * 1e3:.2f} ms")
+            curves[name][m] = pts
+        log(f"{name}: callgrind, {len(methods) * len(CG_RTOLS)} runs")
+        jobs = {}
+        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
+            for m in methods:
+                for p in curves[name][m]:
+                    if p["rtol"] in CG_RTOLS:
+                        jobs[ex.submit(instructions, m, files, sc, p["rtol"])] = p
+            for f in concurrent.futures.as_completed(jobs):
+                jobs[f]["instr"] = f.result()
+        for m in methods:
+            for p in curves[name][m]:
+                rows.append((name, m, p["rtol"], p["err"], p["wall"], p["instr"], p["steps"], p["rhs"], p["impacts"]))
 
-    print("[bench] peer: scipy solve_ivp on the same equations, rtol 1e-8", flush=True)
-    ode = seed003_rated(sv, fmu_defaults(GEARSTAGE))
-    y0 = ode.equilibrium_start(sv["w_a_start"])
-    t_eval = np.arange(0, stop + step / 2, step)
-    peers = {}
-    for method in ["RK45", "DOP853"]:
-        ode.rhs_calls = 0
-        holder = {}
-        t = best_of(REPEATS, lambda: holder.update(r=ode.solve(y0, t_eval, rtol=1e-8, method=method)), method)
-        peers[method] = (t, holder["r"].nfev / stop)
+    # Energy drift of the undamped free rattle.
+    log("energy drift: undamped free rattle")
+    files = scenario_file("energy", ENERGY)
+    drift = []
+    for m in methods:
+        for rtol in [1e-6, 1e-9]:
+            tr = WORK / f"energy.{m}.{rtol:g}.txt"
+            r1 = run(m, files, ENERGY, rtol, 1, tr)
+            r = run(m, files, ENERGY, rtol, repeats_for(r1["wall"]))
+            e = load_traj(tr)[:, 4]
+            d = (e[-1] - e[0]) / e[0]
+            drift.append((m, rtol, d, d / max(r["impacts"], 1), r["impacts"], min(r["wall"], r1["wall"])))
 
-    rows = [
-        ("simulated s per wall s, Rust master", rust["rust_sim_per_wall"], rust["direct_sim_per_wall"], "model called directly (no FMI layer)"),
-        ("simulated s per wall s, Rust master (scipy peer)", rust["rust_sim_per_wall"], stop / peers["RK45"][0], "scipy RK45"),
-        ("simulated s per wall s, fmpy", stop / t_fmpy, stop / peers["DOP853"][0], "scipy DOP853"),
-        ("RHS evaluations per simulated s", rust["rhs_per_sim_s"], peers["RK45"][1], "scipy RK45"),
-        ("RHS evaluations per simulated s (DOP853 peer)", rust["rhs_per_sim_s"], peers["DOP853"][1], "scipy DOP853"),
-        ("internal steps per simulated s", rust["steps_per_sim_s"], float("nan"), ""),
-        ("fmi2DoStep of zero length [ns]", rust["zero_step_ns"], float("nan"), ""),
-        ("fmi2DoStep inside the last internal step [ns]", rust["dense_step_ns"], float("nan"), ""),
-        ("fmi2GetReal of 4 outputs [ns]", rust["get_real4_ns"], float("nan"), ""),
-    ]
-    md = ["| metric | gearfmu | peer | peer value | ratio gearfmu/peer |", "|---|---|---|---|---|"]
-    for name, ours, peer, pname in rows:
-        ratio = ours / peer if peer == peer else float("nan")
-        md.append(f"| {name} | {ours:.4g} | {pname or '-'} | {peer:.4g} | {ratio:.3g} |")
-    table = "\n".join(md)
-    print()
-    print(f"seed 003 gear, 12 kW at 1450 rpm, TE + backlash + Fourier stiffness, rtol 1e-8, {stop} s, communication step {step} s")
-    print(table)
-    (ROOT / "out").mkdir(exist_ok=True)
-    (ROOT / "out" / "bench.md").write_text(table + "\n")
+    # Cost against simulated time.
+    log("long run: rated load for 0.1, 1 and 10 s at rtol 1e-8")
+    longrows = []
+    for stop in LONG_STOPS:
+        sc = {**SCENARIOS["rated"], "stop": stop}
+        files = scenario_file(f"long-{stop:g}", sc)
+        for m in methods:
+            r1 = run(m, files, sc, 1e-8, 1)
+            r = run(m, files, sc, 1e-8, 3 if stop < 10 else 2)
+            longrows.append((stop, m, min(r1["wall"], r["wall"]), r["steps"], r["rhs"]))
+
+    log("FMI-layer overhead (examples/bench_master.rs)")
+    fmu = ROOT / "dist/GearStage.fmu"
+    bm = subprocess.run([ROOT / "target/release/examples/bench_master", fmu,
+                         ROOT / "tests/scenarios/seed003_rated.txt", "5"],
+                        check=True, capture_output=True, text=True).stdout
+    bm = {k: float(v) for k, v in (l.split("=") for l in bm.split())}
+
+    # ---- report ----
+    md = [f"# Work-precision benchmark (scripts/bench, one run)", "",
+          f"Machine: {machine()}.", "",
+          "Error: max over communication points of |F - F_ref| / max |F_ref| (mesh force), F_ref from "
+          f"{LABEL[REF[0]]} at rtol {REF[1]:g}. Wall: best of 3-7 runs in one process. Instructions: "
+          "callgrind, inside the simulation only (rtol 1e-4, 1e-6, ..., 1e-12). gearfmu: the model "
+          "called directly (Model trait; the FMI layer adds ~2 %, below). Peer: 4 states (no energy "
+          "states), the same error weights 1/(atol_i + rtol_i |y_i|) and the same largest step.", ""]
+    md.append("## Ratios at equal error (gearfmu / best peer; < 1: gearfmu is faster)")
+    md.append("")
+    md.append("| scenario | error | cost | gearfmu DOPRI5 | gearfmu DOP853 | best peer | peer cost | DOPRI5 / peer | DOP853 / peer | best gearfmu / peer |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|")
+    ratio_rows = []
+    for name in SCENARIOS:
+        for target in TARGETS:
+            for cost, unit, scale in [("wall", "ms", 1e3), ("instr", "M instr", 1e-6)]:
+                vals = {m: at_error([(p["err"], p[cost]) for p in curves[name][m] if p[cost] == p[cost]], target)
+                        for m in methods}
+                peers = {m: v for m, v in vals.items() if m in PEER_METHODS and v}
+                best = min(peers, key=peers.get) if peers else None
+                ours = [vals[m] for m in OURS_METHODS]
+
+                def rat(v):
+                    return v / peers[best] if v and best else float("nan")
+
+                def fmt(v):
+                    return f"{v * scale:.3g}" if v else "-"
+                best_ours = min([v for v in ours if v], default=None)
+                md.append(f"| {name} | {target:g} | {unit} | {fmt(ours[0])} | {fmt(ours[1])} | "
+                          f"{LABEL[best] if best else '-'} | {fmt(peers.get(best))} | {rat(ours[0]):.3g} | "
+                          f"{rat(ours[1]):.3g} | {rat(best_ours):.3g} |")
+                ratio_rows.append((name, target, cost, ours[0], ours[1], best, peers.get(best)))
+    md.append("")
+    for name, sc in SCENARIOS.items():
+        md.append(f"## {name}: {sc['desc']}")
+        md.append("")
+        md.append(f"Reference: {curves[name]['impacts']:.0f} impacts; it differs from gearfmu DOP853 at rtol "
+                  f"{REF[1]:g} by {curves[name]['ref_gap']:.1e} of the largest force.")
+        md.append("")
+        md.append("| method | rtol | error | wall [ms] | instructions [M] | steps | RHS evals | impacts |")
+        md.append("|---|---|---|---|---|---|---|---|")
+        for r in rows:
+            if r[0] == name:
+                ins = f"{r[5] * 1e-6:.3g}" if r[5] == r[5] else ""
+                md.append(f"| {LABEL[r[1]]} | {r[2]:g} | {r[3]:.2e} | {r[4] * 1e3:.3g} | {ins} | {r[6]:.0f} | {r[7]:.0f} | {r[8]:.0f} |")
+        md.append("")
+    md.append(f"## Energy drift: {ENERGY['desc']}, {ENERGY['stop']} s")
+    md.append("")
+    md.append("| method | rtol | relative drift of energy.stored | per impact | impacts | wall [ms] |")
+    md.append("|---|---|---|---|---|---|")
+    for m, rtol, d, dpi, imp, wall in drift:
+        md.append(f"| {LABEL[m]} | {rtol:g} | {d:.2e} | {dpi:.2e} | {imp:.0f} | {wall * 1e3:.3g} |")
+    md.append("")
+    md.append("## Cost against simulated time: rated load, rtol 1e-8")
+    md.append("")
+    md.append("| method | " + " | ".join(f"{s:g} s: wall [ms]" for s in LONG_STOPS) + " | wall per simulated s, 10 s / 0.1 s |")
+    md.append("|---|" + "---|" * (len(LONG_STOPS) + 1))
+    for m in methods:
+        w = {s: wall for s, mm, wall, _, _ in longrows if mm == m}
+        md.append(f"| {LABEL[m]} | " + " | ".join(f"{w[s] * 1e3:.4g}" for s in LONG_STOPS)
+                  + f" | {(w[10.0] / 10.0) / (w[0.1] / 0.1):.3g} |")
+    md.append("")
+    md.append("## FMI layer (examples/bench_master.rs, seed 003 rated, rtol 1e-8, DOPRI5)")
+    md.append("")
+    md.append("| metric | value |")
+    md.append("|---|---|")
+    md.append(f"| simulated s per wall s, through the FMI layer (Rust master, fmi crate) | {bm['rust_sim_per_wall']:.4g} |")
+    md.append(f"| simulated s per wall s, model called directly | {bm['direct_sim_per_wall']:.4g} |")
+    md.append(f"| fmi2DoStep of zero length [ns] | {bm['zero_step_ns']:.3g} |")
+    md.append(f"| fmi2DoStep inside the last internal step [ns] | {bm['dense_step_ns']:.3g} |")
+    md.append(f"| fmi2GetReal of 4 outputs [ns] | {bm['get_real4_ns']:.3g} |")
+    md.append("")
+    md.append(f"Whole scripts/bench run: {time.time() - t_start:.0f} s.")
+    OUT.mkdir(exist_ok=True)
+    (OUT / "bench.md").write_text("\n".join(md) + "\n")
+    with open(OUT / "bench.csv", "w") as f:
+        f.write("scenario,method,rtol,error,wall_s,instructions,steps,rhs_evals,impacts\n")
+        for r in rows:
+            f.write(",".join(str(x) for x in r) + "\n")
+
     import matplotlib
-
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    labels = ["gearfmu\nRust master", "gearfmu\nmodel direct", "gearfmu\nfmpy", "scipy RK45\nsame ODE", "scipy DOP853\nsame ODE"]
-    vals = [rust["rust_sim_per_wall"], rust["direct_sim_per_wall"], stop / t_fmpy, stop / peers["RK45"][0], stop / peers["DOP853"][0]]
-    fig, ax = plt.subplots(figsize=(8, 4))
-    ax.bar(labels, vals, color=["C0", "C0", "C0", "C7", "C7"])
-    ax.set_yscale("log")
-    ax.set_ylabel("simulated s per wall-clock s")
-    ax.set_title("seed 003 gear, 1450 rpm, rated load, rtol 1e-8, 0.1 s at 1e-4 s")
-    for i, v in enumerate(vals):
-        ax.text(i, v, f"{v:.3g}", ha="center", va="bottom")
+    names = list(SCENARIOS)
+    fig, axes = plt.subplots(len(names), 2, figsize=(12, 3.6 * len(names)))
+    style = {"dopri5": ("C0", "o-"), "dop853": ("C3", "s-"), "cvode-adams": ("C2", "^--"),
+             "cvode-bdf": ("C4", "v--"), "arkode-dp5": ("C1", "d--"), "arkode-f78": ("C7", "x--")}
+    for i, name in enumerate(names):
+        for j, (cost, xl, scale) in enumerate([("wall", "wall time [ms]", 1e3), ("instr", "instructions [M]", 1e-6)]):
+            ax = axes[i][j]
+            for m in methods:
+                pts = [p for p in curves[name][m] if p[cost] == p[cost] and p["err"] > 0]
+                col, ls = style[m]
+                ax.loglog([p[cost] * scale for p in pts], [p["err"] for p in pts], ls, color=col, label=LABEL[m], ms=4)
+            for t in TARGETS:
+                ax.axhline(t, color="0.7", lw=0.8, ls=":")
+            ax.set_xlabel(xl)
+            ax.set_ylabel("force error")
+            ax.set_title(f"{name}: error vs {'wall time' if j == 0 else 'instructions'}", fontsize=10)
+            ax.grid(True, which="both", lw=0.3)
+            if i == 0 and j == 0:
+                ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(ROOT / "out" / "bench.png", dpi=110)
-    with open(ROOT / "out" / "bench.csv", "w") as f:
-        f.write("metric,gearfmu,peer,peer_value\n")
-        for name, ours, peer, pname in rows:
-            f.write(f"{name},{ours},{pname},{peer}\n")
+    fig.savefig(OUT / "bench.png", dpi=100)
+    print()
+    print("\n".join(md))
+    log(f"done in {time.time() - t_start:.0f} s: out/bench.md, out/bench.png, out/bench.csv")
 
 
 if __name__ == "__main__":

@@ -15,7 +15,9 @@
  * integrator is restarted (ReInit) from the root.
  *
  * Usage:
- *   gear_peer rhs PARAMS            stdin "phi w delta ddelta contact" -> "F a_a a_b k e"
+ *   gear_peer rhs PARAMS            stdin "phi w delta ddelta contact" ->
+ *                                   "F a_a a_b k e contact regime" (regime 0 full, 1 limited,
+ *                                   2 clamped)
  *   gear_peer run PARAMS METHOD RTOL STOP STEP W_SYNC REPEATS TRAJ
  *     W_SYNC > 0: coupled run, pinion torque tau_a = T_r (W_SYNC - w_a)/(W_SYNC - w_r)
  *     recomputed at every communication step (T_r = flange_a.tau, w_r = w_a_start), with a
@@ -548,7 +550,8 @@ int main(int argc, char **argv) {
       rhs_raw(&s, y, yd, &F);
       kin(&p, y[0], y[1], &k, &e, &ed);
       double ab = (p.tau_b + p.rbb * F) / p.jb;
-      printf("%.17g %.17g %.17g %.17g %.17g\n", F, yd[1], ab, k, e);
+      printf("%.17g %.17g %.17g %.17g %.17g %d %d\n", F, yd[1], ab, k, e, s.m.contact,
+             s.m.regime);
     }
     return 0;
   }
