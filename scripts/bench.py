@@ -50,16 +50,18 @@ SCENARIOS = {
                    params={**RATED, "flange_a.tau": 3.9514330698677465,
                            "flange_b.tau": -23.990843638482744, "te.amplitude[1]": 5e-5},
                    desc="5 % load, 50 um TE: rattle on both flanks, 0.1 s at 1e-4 s"),
-    "coupled-1e-4": dict(stop=0.05, step=1e-4, w_sync=1.02 * W_REF, params=RATED,
-                         desc="rated, pinion torque from a motor law at every step of 1e-4 s, 0.05 s"),
-    "coupled-1e-5": dict(stop=0.02, step=1e-5, w_sync=1.02 * W_REF, params=RATED,
-                         desc="rated, pinion torque from a motor law at every step of 1e-5 s, 0.02 s"),
+    "coupled-1e-4": dict(stop=0.05, step=1e-4, w_sync=1.2 * W_REF, params=RATED,
+                         desc="rated, pinion torque tau_a = T_r (w_0 - w_a)/(w_0 - w_r), w_0 = 1.2 w_r, recomputed at every communication step of 1e-4 s, 0.05 s"),
+    "coupled-1e-5": dict(stop=0.02, step=1e-5, w_sync=1.2 * W_REF, params=RATED,
+                         desc="as coupled-1e-4 with communication steps of 1e-5 s, 0.02 s"),
 }
 ENERGY = dict(stop=0.1, step=1e-4, w_sync=0.0,
               params={"mesh.stiffnessModel": 1, "te.amplitude[1]": 0.0, "mesh.d": 0.0,
                       "mesh.noPulling": 0, "delta_start": 1.1e-4},
               desc="undamped free rattle: no torque, constant stiffness, no TE, d = 0, start 10 um into the drive flank")
 LONG_STOPS = [0.1, 1.0, 10.0]
+if os.environ.get("BENCH_QUICK"):  # smoke test of this script only
+    RTOLS, CG_RTOLS = [1e-4, 1e-8, 1e-12], [1e-8]
 
 
 def log(msg):
@@ -86,7 +88,7 @@ def command(method, files, sc, rtol, repeats, traj):
 
 def run(method, files, sc, rtol, repeats, traj="-"):
     out = subprocess.run(command(method, files, sc, rtol, repeats, str(traj)), check=True,
-                         capture_output=True, text=True).stdout
+                         capture_output=True, text=True, timeout=600).stdout
     return {k: float(v) for k, v in (l.split("=") for l in out.split())}
 
 
@@ -97,7 +99,7 @@ def instructions(method, files, sc, rtol):
         subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
                         "--collect-atstart=no", "--toggle-collect=*run_case*"]
                        + command(method, files, sc, rtol, 1, "-"),
-                       check=True, capture_output=True, text=True)
+                       check=True, capture_output=True, text=True, timeout=1200)
         m = re.search(r"^(?:summary|totals): (\d+)", cg.read_text(), re.M)
         return float(m.group(1))
 
