@@ -4,6 +4,7 @@
 //! message, and the instance refuses further calls. Pointers from the master are checked for
 //! NULL; an instance pointer carries a magic number so a freed or foreign pointer is refused.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
+use super::carray::{In, Out};
 use super::instance::{FmuInstance, Phase};
 use super::logger::{Category, Logger};
 use super::registry;
@@ -14,8 +15,11 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const INSTANCE_MAGIC: u64 = 0x6765_6172_666d_7532; // "gearfmu2"
 const STATE_MAGIC: u64 = 0x6765_6172_7374_6174; // "gearstat"
-/// Header of a serialized FMU state: magic, format version, GUID length, GUID.
-const STATE_FORMAT: u32 = 1;
+/// Serialized FMU state, little endian: magic (8 bytes), format version (4), total length in
+/// bytes (8), GUID length (4), GUID, body (postcard), CRC-32 (4) of everything before it.
+const STATE_FORMAT: u32 = 2;
+/// Bytes before the GUID.
+const STATE_HEAD: usize = 24;
 
 /// What the component pointer points to.
 pub struct Component {
@@ -242,14 +246,14 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     guard(c, "fmi2SetDebugLogging", |inst| {
-        // SAFETY: `categories` holds `nCategories` strings (FMI contract).
-        let cats = unsafe { slice(categories, nCategories, "categories")? };
-        let names: Vec<String> = cats
+        // SAFETY: `categories` holds `nCategories` strings (FMI contract), read one by one.
+        let cats = unsafe { In::new(categories, nCategories, "categories")? };
+        // SAFETY: each element is NULL or a NUL-terminated string (FMI contract).
+        let names = cats
             .iter()
-            .map(|&s| unsafe { string(s) }.unwrap_or_default())
-            .collect();
+            .map(|s| unsafe { string(s) }.unwrap_or_default());
         inst.logger()
-            .set(loggingOn != 0, &names)
+            .set(loggingOn != 0, names)
             .map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
         Ok(fmi2OK)
     })
@@ -308,8 +312,10 @@ macro_rules! getter {
             value: *mut $ty,
         ) -> fmi2Status {
             guard(c, stringify!($fn), |inst| {
-                // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract).
-                let (vr, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+                // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract); they are read
+                // and written one by one as the call gets to them.
+                let (vr, out) =
+                    unsafe { (In::new(vr, nvr, "vr")?, Out::new(value, nvr, "value")?) };
                 ok(inst.$method(vr, out))
             })
         }
@@ -326,8 +332,9 @@ macro_rules! setter {
             value: *const $ty,
         ) -> fmi2Status {
             guard(c, stringify!($fn), |inst| {
-                // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract).
-                let (vr, v) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+                // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract); they are read
+                // one by one as the call gets to them.
+                let (vr, v) = unsafe { (In::new(vr, nvr, "vr")?, In::new(value, nvr, "value")?) };
                 ok(inst.$method(vr, v))
             })
         }
@@ -352,11 +359,11 @@ pub unsafe extern "C" fn fmi2GetString(
         if nvr == 0 {
             return Ok(fmi2OK);
         }
-        // SAFETY: `vr` holds `nvr` elements (FMI contract).
-        let vr = unsafe { slice(vr, nvr, "vr")? };
+        // SAFETY: `vr` holds `nvr` elements (FMI contract); only the first is read.
+        let vr = unsafe { In::new(vr, nvr, "vr")? };
         Err(format!(
             "fmi2GetString: the model has no String variables (vr {})",
-            vr[0]
+            vr.get(0)
         ))
     })
 }
@@ -372,11 +379,11 @@ pub unsafe extern "C" fn fmi2SetString(
         if nvr == 0 {
             return Ok(fmi2OK);
         }
-        // SAFETY: `vr` holds `nvr` elements (FMI contract).
-        let vr = unsafe { slice(vr, nvr, "vr")? };
+        // SAFETY: `vr` holds `nvr` elements (FMI contract); only the first is read.
+        let vr = unsafe { In::new(vr, nvr, "vr")? };
         Err(format!(
             "fmi2SetString: the model has no String variables (vr {})",
-            vr[0]
+            vr.get(0)
         ))
     })
 }
@@ -456,14 +463,47 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
+/// The serialized form of a state (see [`STATE_FORMAT`]).
 fn serialized(st: &SavedState) -> Vec<u8> {
-    let mut out = Vec::with_capacity(16 + st.guid.len() + st.bytes.len());
+    let len = STATE_HEAD + st.guid.len() + st.bytes.len() + 4;
+    let mut out = Vec::with_capacity(len);
     out.extend_from_slice(&STATE_MAGIC.to_le_bytes());
     out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
+    out.extend_from_slice(&(len as u64).to_le_bytes());
     out.extend_from_slice(&(st.guid.len() as u32).to_le_bytes());
     out.extend_from_slice(st.guid.as_bytes());
     out.extend_from_slice(&st.bytes);
+    let crc = crc32fast::hash(&out);
+    out.extend_from_slice(&crc.to_le_bytes());
     out
+}
+
+/// The body of a serialized state of the model with `guid`, after checking its header, its
+/// exact length and its CRC-32. The body itself is then parsed and checked by the instance.
+fn serialized_body<'a>(data: &'a [u8], guid: &str) -> Result<&'a [u8], String> {
+    let head = STATE_HEAD + guid.len();
+    let not_ours =
+        || format!("the data is not a serialized state of this model (format {STATE_FORMAT})");
+    if data.len() < head + 4
+        || data[0..8] != STATE_MAGIC.to_le_bytes()
+        || data[8..12] != STATE_FORMAT.to_le_bytes()
+        || data[20..24] != (guid.len() as u32).to_le_bytes()
+        || &data[24..head] != guid.as_bytes()
+    {
+        return Err(not_ours());
+    }
+    let declared = u64::from_le_bytes(data[12..20].try_into().expect("8 bytes"));
+    if declared != data.len() as u64 {
+        return Err(format!(
+            "the serialized state is corrupt: {} bytes, but its header says {declared}",
+            data.len()
+        ));
+    }
+    let (signed, crc) = data.split_at(data.len() - 4);
+    if crc32fast::hash(signed).to_le_bytes() != crc {
+        return Err("the serialized state is corrupt (CRC-32 mismatch)".into());
+    }
+    Ok(&signed[head..])
 }
 
 #[no_mangle]
@@ -523,32 +563,16 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             return Err(format!("{api}: FMUstate is NULL"));
         }
         let guid = inst.guid();
-        let head = 16 + guid.len();
-        if data.len() < head
-            || data[0..8] != STATE_MAGIC.to_le_bytes()
-            || data[8..12] != STATE_FORMAT.to_le_bytes()
-            || data[12..16] != (guid.len() as u32).to_le_bytes()
-            || &data[16..head] != guid.as_bytes()
-        {
-            return Err(format!(
-                "{api}: the data is not a serialized state of this model (format {STATE_FORMAT})"
-            ));
-        }
-        let bytes = data[head..].to_vec();
-        inst.check_state(&bytes)
-            .map_err(|e| format!("{api}: {e}"))?;
-        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
-        let slot = unsafe { &mut *FMUstate };
-        match state_ref(*slot, guid) {
-            Ok(st) => st.bytes = bytes,
-            Err(_) => {
-                *slot = Box::into_raw(Box::new(SavedState {
-                    magic: STATE_MAGIC,
-                    guid,
-                    bytes,
-                })) as fmi2FMUstate
-            }
-        }
+        let body = serialized_body(data, guid).map_err(|e| format!("{api}: {e}"))?;
+        inst.check_state(body).map_err(|e| format!("{api}: {e}"))?;
+        let st = Box::new(SavedState {
+            magic: STATE_MAGIC,
+            guid,
+            bytes: body.to_vec(),
+        });
+        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above). Its old
+        // value is not read: the standard does not require the master to initialise it.
+        unsafe { FMUstate.write(Box::into_raw(st) as fmi2FMUstate) };
         Ok(fmi2OK)
     })
 }
@@ -580,12 +604,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     value: *const fmi2Real,
 ) -> fmi2Status {
     guard(c, "fmi2SetRealInputDerivatives", |inst| {
-        // SAFETY: the three arrays hold `nvr` elements (FMI contract).
+        // SAFETY: the three arrays hold `nvr` elements (FMI contract), read one by one.
         let (vr, o, v) = unsafe {
             (
-                slice(vr, nvr, "vr")?,
-                slice(order, nvr, "order")?,
-                slice(value, nvr, "value")?,
+                In::new(vr, nvr, "vr")?,
+                In::new(order, nvr, "order")?,
+                In::new(value, nvr, "value")?,
             )
         };
         ok(inst.set_input_derivatives(vr, o, v))
@@ -601,12 +625,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     guard(c, "fmi2GetRealOutputDerivatives", |inst| {
-        // SAFETY: the three arrays hold `nvr` elements (FMI contract).
+        // SAFETY: the three arrays hold `nvr` elements (FMI contract), used one by one.
         let (vr, o, v) = unsafe {
             (
-                slice(vr, nvr, "vr")?,
-                slice(order, nvr, "order")?,
-                slice_mut(value, nvr, "value")?,
+                In::new(vr, nvr, "vr")?,
+                In::new(order, nvr, "order")?,
+                Out::new(value, nvr, "value")?,
             )
         };
         ok(inst.get_output_derivatives(vr, o, v))
@@ -621,7 +645,11 @@ pub unsafe extern "C" fn fmi2DoStep(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     guard(c, "fmi2DoStep", |inst| {
-        ok(inst.do_step(currentCommunicationPoint, communicationStepSize))
+        let (status, note) = inst.do_step(currentCommunicationPoint, communicationStepSize)?;
+        if let Some(msg) = note {
+            inst.logger().log(status, Category::Warning, &msg);
+        }
+        Ok(status)
     })
 }
 

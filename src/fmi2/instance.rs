@@ -3,9 +3,15 @@
 //! States follow the FMI 2.0 Co-Simulation state machine. A call that is not allowed in the
 //! current state, or a rejected value, returns `fmi2Error`, logs why and puts the instance
 //! into the error state (from there: get, `fmi2Reset`, `fmi2SetFMUstate`, free).
+//!
+//! Time: the instance keeps the *local* time, seconds since `startTime`, and gives models
+//! local times only; absolute times (`currentCommunicationPoint`, `fmi2LastSuccessfulTime`)
+//! are `startTime + local`. A start time of 1.7e9 s therefore costs no resolution inside the
+//! model; a communication step whose absolute end rounds to its start is refused.
+use super::carray::{In, Out};
 use super::logger::{Category, Logger};
 use super::types::*;
-use crate::models::{Causality, InputSignal, Kind, Model, Variability};
+use crate::models::{Causality, InputSignal, Kind, Model, StepEnd, Variability};
 use serde::{Deserialize, Serialize};
 
 /// FMI 2.0 Co-Simulation states.
@@ -37,15 +43,19 @@ pub trait FmuInstance {
     fn exit_initialization_mode(&mut self) -> CallResult;
     fn terminate(&mut self) -> CallResult;
     fn reset(&mut self) -> CallResult;
-    fn get_real(&self, vr: &[u32], out: &mut [f64]) -> CallResult;
-    fn get_integer(&self, vr: &[u32], out: &mut [i32]) -> CallResult;
-    fn get_boolean(&self, vr: &[u32], out: &mut [i32]) -> CallResult;
-    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> CallResult;
-    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> CallResult;
-    fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> CallResult;
-    fn set_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> CallResult;
-    fn get_output_derivatives(&self, vr: &[u32], order: &[i32], out: &mut [f64]) -> CallResult;
-    fn do_step(&mut self, t: f64, h: f64) -> CallResult;
+    fn get_real(&self, vr: In<u32>, out: Out<f64>) -> CallResult;
+    fn get_integer(&self, vr: In<u32>, out: Out<i32>) -> CallResult;
+    fn get_boolean(&self, vr: In<u32>, out: Out<i32>) -> CallResult;
+    fn set_real(&mut self, vr: In<u32>, values: In<f64>) -> CallResult;
+    fn set_integer(&mut self, vr: In<u32>, values: In<i32>) -> CallResult;
+    fn set_boolean(&mut self, vr: In<u32>, values: In<i32>) -> CallResult;
+    fn set_input_derivatives(&mut self, vr: In<u32>, order: In<i32>, values: In<f64>)
+        -> CallResult;
+    fn get_output_derivatives(&self, vr: In<u32>, order: In<i32>, out: Out<f64>) -> CallResult;
+    /// `fmi2DoStep`: `Ok(fmi2OK)`, or `Ok(fmi2Discard)` with the message to log when the
+    /// model stopped early (the time is then the last successful one).
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(fmi2Status, Option<String>), String>;
+    /// Absolute time of the instance (`startTime` + local time).
     fn time(&self) -> f64;
     fn save_state(&self) -> Vec<u8>;
     fn restore_state(&mut self, bytes: &[u8]) -> CallResult;
@@ -66,6 +76,7 @@ struct Core<M: Model> {
     start_time: f64,
     stop_time: Option<f64>,
     tolerance: Option<f64>,
+    /// Local time \[s\] since `start_time`.
     time: f64,
 }
 
@@ -99,18 +110,71 @@ fn fresh_core<M: Model>() -> Core<M> {
     }
 }
 
+/// Reads an FMU state body and checks everything in it before it may touch an instance:
+/// no trailing bytes, the table sizes of this model, finite numbers, parameter values that
+/// are choices where the table says so, a phase that fits the presence of a model, and the
+/// model itself re-validated against one rebuilt from the parameters ([`Model::restored`]).
 fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
-    let core: Core<M> =
-        postcard::from_bytes(bytes).map_err(|e| format!("FMU state is corrupt: {e}"))?;
-    let n_inputs = M::variables()
+    let (core, rest): (Core<M>, &[u8]) =
+        postcard::take_from_bytes(bytes).map_err(|e| format!("FMU state is corrupt: {e}"))?;
+    if !rest.is_empty() {
+        return Err(format!(
+            "FMU state is corrupt: {} bytes after its end",
+            rest.len()
+        ));
+    }
+    let vars = M::variables();
+    let n_inputs = vars
         .iter()
         .filter(|v| v.causality == Causality::Input)
         .count();
-    if core.values.len() != M::variables().len()
-        || core.inputs.len() != n_inputs
-        || (core.phase == Phase::StepMode && core.model.is_none())
-    {
+    if core.values.len() != vars.len() || core.inputs.len() != n_inputs {
         return Err("FMU state does not belong to this model".into());
+    }
+    for (v, &x) in vars.iter().zip(&core.values) {
+        let ok = match v.kind {
+            _ if !x.is_finite() => false,
+            Kind::Boolean => x == 0.0 || x == 1.0,
+            Kind::Integer => {
+                x.fract() == 0.0
+                    && x.abs() <= i32::MAX as f64
+                    && (v.choices.is_empty() || v.choices.iter().any(|c| c.0 as f64 == x))
+            }
+            Kind::Real => true,
+        };
+        if !ok {
+            return Err(format!(
+                "FMU state refused: '{}' = {x} is not valid",
+                v.name
+            ));
+        }
+    }
+    let finite_input = |u: &InputSignal| {
+        u.value.is_finite() && u.t_ref.is_finite() && u.der.iter().all(|d| d.is_finite())
+    };
+    if !core.inputs.iter().all(finite_input) {
+        return Err("FMU state refused: an input is not finite".into());
+    }
+    let times_ok = core.start_time.is_finite()
+        && core.time.is_finite()
+        && core.time >= 0.0
+        && core
+            .stop_time
+            .is_none_or(|s| s.is_finite() && s >= core.start_time)
+        && core.tolerance.is_none_or(|t| t.is_finite() && t > 0.0);
+    if !times_ok {
+        return Err("FMU state refused: its times are not valid".into());
+    }
+    let needs_model = matches!(core.phase, Phase::StepMode | Phase::Terminated);
+    let may_have_model = needs_model || core.phase == Phase::Error;
+    if (needs_model && core.model.is_none()) || (!may_have_model && core.model.is_some()) {
+        return Err("FMU state refused: phase and model do not fit".into());
+    }
+    let mut core = core;
+    if let Some(m) = core.model.take() {
+        let fresh = M::initialize(&core.values, &core.inputs, 0.0, core.tolerance)
+            .map_err(|e| format!("FMU state refused: its parameters are invalid: {e}"))?;
+        core.model = Some(m.restored(fresh, &core.inputs).map_err(|e| e.to_string())?);
     }
     Ok(core)
 }
@@ -170,7 +234,7 @@ impl<M: Model> Instance<M> {
             (Some(m), _) => Ok(std::borrow::Cow::Borrowed(m)),
             (None, Phase::InitializationMode) => {
                 let c = &self.core;
-                let m = M::initialize(&c.values, &c.inputs, c.start_time, c.tolerance)
+                let m = M::initialize(&c.values, &c.inputs, 0.0, c.tolerance)
                     .map_err(|e| e.to_string())?;
                 Ok(std::borrow::Cow::Owned(m))
             }
@@ -178,7 +242,15 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    fn get_values(&self, vr: &[u32], out: &mut [f64], kinds: &[Kind], api: &str) -> CallResult {
+    /// Reads the variables `vr` one by one, handing each value to `put(i, value)`: nothing is
+    /// allocated by the size of the request, and a bad value reference stops the call there.
+    fn get_values(
+        &self,
+        vr: In<u32>,
+        mut put: impl FnMut(usize, f64),
+        kinds: &[Kind],
+        api: &str,
+    ) -> CallResult {
         self.require(
             &[
                 Phase::InitializationMode,
@@ -189,10 +261,11 @@ impl<M: Model> Instance<M> {
             api,
         )?;
         let mut model = None;
-        for (i, &r) in vr.iter().enumerate() {
+        for i in 0..vr.len() {
+            let r = vr.get(i);
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
-            out[i] = match v.causality {
+            let x = match v.causality {
                 Causality::Parameter => self.core.values[r as usize],
                 Causality::Input => {
                     self.core.inputs[self.input_slot[r as usize].unwrap()].at(self.core.time)
@@ -207,11 +280,20 @@ impl<M: Model> Instance<M> {
                     model.as_ref().unwrap().output(r, &self.core.inputs)
                 }
             };
+            put(i, x);
         }
         Ok(())
     }
 
-    fn set_values(&mut self, vr: &[u32], values: &[f64], kinds: &[Kind], api: &str) -> CallResult {
+    /// Sets the variables `vr` one by one to `value(i)`; as [`Instance::get_values`], nothing
+    /// is allocated by the size of the request.
+    fn set_values(
+        &mut self,
+        vr: In<u32>,
+        value: impl Fn(usize) -> f64,
+        kinds: &[Kind],
+        api: &str,
+    ) -> CallResult {
         self.require(
             &[
                 Phase::Instantiated,
@@ -220,9 +302,11 @@ impl<M: Model> Instance<M> {
             ],
             api,
         )?;
-        for (&r, &x) in vr.iter().zip(values) {
+        for i in 0..vr.len() {
+            let r = vr.get(i);
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
+            let x = value(i);
             if !x.is_finite() {
                 return Err(format!("{api}: '{}' must be finite, got {x}", v.name));
             }
@@ -262,6 +346,16 @@ impl<M: Model> Instance<M> {
             }
         }
         Ok(())
+    }
+}
+
+/// The value and value-reference arrays of one call have one length (`nvr`) by the FMI
+/// signature; [`Out`]/[`In`] built from the same `nvr` always agree, this guards other callers.
+fn check_lengths(a: usize, b: usize) -> CallResult {
+    if a == b {
+        Ok(())
+    } else {
+        Err(format!("array lengths differ: {a} and {b}"))
     }
 }
 
@@ -309,10 +403,7 @@ impl<M: Model> FmuInstance for Instance<M> {
             }
         }
         let c = &mut self.core;
-        (c.tolerance, c.start_time, c.stop_time, c.time) = (tolerance, start, stop, start);
-        for u in &mut c.inputs {
-            u.t_ref = start;
-        }
+        (c.tolerance, c.start_time, c.stop_time, c.time) = (tolerance, start, stop, 0.0);
         Ok(())
     }
 
@@ -325,10 +416,10 @@ impl<M: Model> FmuInstance for Instance<M> {
     fn exit_initialization_mode(&mut self) -> CallResult {
         self.require(&[Phase::InitializationMode], "fmi2ExitInitializationMode")?;
         let c = &mut self.core;
-        let m = M::initialize(&c.values, &c.inputs, c.start_time, c.tolerance)
+        let m = M::initialize(&c.values, &c.inputs, 0.0, c.tolerance)
             .map_err(|e| format!("fmi2ExitInitializationMode: invalid parameter {e}"))?;
         c.model = Some(m);
-        c.time = c.start_time;
+        c.time = 0.0;
         c.phase = Phase::StepMode;
         Ok(())
     }
@@ -354,43 +445,54 @@ impl<M: Model> FmuInstance for Instance<M> {
         Ok(())
     }
 
-    fn get_real(&self, vr: &[u32], out: &mut [f64]) -> CallResult {
-        self.get_values(vr, out, &[Kind::Real], "fmi2GetReal")
+    fn get_real(&self, vr: In<u32>, mut out: Out<f64>) -> CallResult {
+        check_lengths(vr.len(), out.len())?;
+        self.get_values(vr, |i, x| out.set(i, x), &[Kind::Real], "fmi2GetReal")
     }
 
-    fn get_integer(&self, vr: &[u32], out: &mut [i32]) -> CallResult {
-        let mut tmp = vec![0.0; vr.len()];
-        self.get_values(vr, &mut tmp, &[Kind::Integer], "fmi2GetInteger")?;
-        for (o, t) in out.iter_mut().zip(tmp) {
-            *o = t as i32;
-        }
-        Ok(())
+    fn get_integer(&self, vr: In<u32>, mut out: Out<i32>) -> CallResult {
+        check_lengths(vr.len(), out.len())?;
+        self.get_values(
+            vr,
+            |i, x| out.set(i, x as i32),
+            &[Kind::Integer],
+            "fmi2GetInteger",
+        )
     }
 
-    fn get_boolean(&self, vr: &[u32], out: &mut [i32]) -> CallResult {
-        let mut tmp = vec![0.0; vr.len()];
-        self.get_values(vr, &mut tmp, &[Kind::Boolean], "fmi2GetBoolean")?;
-        for (o, t) in out.iter_mut().zip(tmp) {
-            *o = (t != 0.0) as i32;
-        }
-        Ok(())
+    fn get_boolean(&self, vr: In<u32>, mut out: Out<i32>) -> CallResult {
+        check_lengths(vr.len(), out.len())?;
+        let put = |i, x: f64| out.set(i, (x != 0.0) as i32);
+        self.get_values(vr, put, &[Kind::Boolean], "fmi2GetBoolean")
     }
 
-    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> CallResult {
-        self.set_values(vr, values, &[Kind::Real], "fmi2SetReal")
+    fn set_real(&mut self, vr: In<u32>, values: In<f64>) -> CallResult {
+        check_lengths(vr.len(), values.len())?;
+        self.set_values(vr, |i| values.get(i), &[Kind::Real], "fmi2SetReal")
     }
 
-    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> CallResult {
-        let v: Vec<f64> = values.iter().map(|&x| x as f64).collect();
-        self.set_values(vr, &v, &[Kind::Integer], "fmi2SetInteger")
+    fn set_integer(&mut self, vr: In<u32>, values: In<i32>) -> CallResult {
+        check_lengths(vr.len(), values.len())?;
+        self.set_values(
+            vr,
+            |i| values.get(i) as f64,
+            &[Kind::Integer],
+            "fmi2SetInteger",
+        )
     }
 
-    fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> CallResult {
-        let v: Vec<f64> = values.iter().map(|&x| (x != 0) as i32 as f64).collect();
-        self.set_values(vr, &v, &[Kind::Boolean], "fmi2SetBoolean")
+    fn set_boolean(&mut self, vr: In<u32>, values: In<i32>) -> CallResult {
+        check_lengths(vr.len(), values.len())?;
+        let value = |i| (values.get(i) != 0) as i32 as f64;
+        self.set_values(vr, value, &[Kind::Boolean], "fmi2SetBoolean")
     }
 
-    fn set_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> CallResult {
+    fn set_input_derivatives(
+        &mut self,
+        vr: In<u32>,
+        order: In<i32>,
+        values: In<f64>,
+    ) -> CallResult {
         let api = "fmi2SetRealInputDerivatives";
         self.require(
             &[
@@ -400,7 +502,10 @@ impl<M: Model> FmuInstance for Instance<M> {
             ],
             api,
         )?;
-        for ((&r, &o), &x) in vr.iter().zip(order).zip(values) {
+        check_lengths(vr.len(), order.len())?;
+        check_lengths(vr.len(), values.len())?;
+        for i in 0..vr.len() {
+            let (r, o, x) = (vr.get(i), order.get(i), values.get(i));
             let v = self.var(r)?;
             let slot = self.input_slot[r as usize]
                 .ok_or_else(|| format!("{api}: '{}' is not an input", v.name))?;
@@ -430,10 +535,13 @@ impl<M: Model> FmuInstance for Instance<M> {
         Ok(())
     }
 
-    fn get_output_derivatives(&self, vr: &[u32], order: &[i32], out: &mut [f64]) -> CallResult {
+    fn get_output_derivatives(&self, vr: In<u32>, order: In<i32>, mut out: Out<f64>) -> CallResult {
         let api = "fmi2GetRealOutputDerivatives";
         self.require(&[Phase::StepMode, Phase::Terminated, Phase::Error], api)?;
-        for (i, (&r, &o)) in vr.iter().zip(order).enumerate() {
+        check_lengths(vr.len(), order.len())?;
+        check_lengths(vr.len(), out.len())?;
+        for i in 0..vr.len() {
+            let (r, o) = (vr.get(i), order.get(i));
             let v = self.var(r)?;
             if v.causality != Causality::Output || v.kind != Kind::Real {
                 return Err(format!("{api}: '{}' is not a Real output", v.name));
@@ -444,24 +552,28 @@ impl<M: Model> FmuInstance for Instance<M> {
                     v.name
                 ));
             }
-            out[i] = self
+            let d = self
                 .output_model()?
                 .output_derivative(r, o, &self.core.inputs)
                 .ok_or_else(|| format!("{api}: no derivative for '{}'", v.name))?;
+            out.set(i, d);
         }
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(fmi2Status, Option<String>), String> {
         self.require(&[Phase::StepMode], "fmi2DoStep")?;
         let c = &mut self.core;
         if !t.is_finite() || !h.is_finite() || h < 0.0 {
             return Err(format!("fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step >= 0"));
         }
-        if (t - c.time).abs() > 1e-9 * c.time.abs().max(1.0) {
+        let now = c.start_time + c.time;
+        // The master's times carry its own rounding: a few ulps of the absolute time plus a
+        // relative 1e-9 of the local time.
+        let slack = 8.0 * f64::EPSILON * now.abs() + 1e-9 * c.time.max(1e-3);
+        if (t - now).abs() > slack {
             return Err(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU time {}",
-                c.time
+                "fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU time {now}"
             ));
         }
         if let Some(stop) = c.stop_time {
@@ -473,26 +585,47 @@ impl<M: Model> FmuInstance for Instance<M> {
             }
         }
         if h == 0.0 {
-            return Ok(());
+            return Ok((fmi2OK, None));
         }
+        if t + h == t || c.start_time + (c.time + h) == now {
+            return Err(format!(
+                "fmi2DoStep: communicationStepSize = {h:e} s is below the time resolution at t = {t} s (the end of the step rounds to its start)"
+            ));
+        }
+        let local = c.time;
         let m = c.model.as_mut().expect("model exists in step mode");
-        m.do_step(&c.inputs, t, h)
+        let end = m
+            .do_step(&c.inputs, local, h)
             .map_err(|e| format!("fmi2DoStep at t = {t}: {e}"))?;
-        c.time = t + h;
+        let (status, note) = match end {
+            StepEnd::Complete => {
+                c.time = local + h;
+                (fmi2OK, None)
+            }
+            StepEnd::Partial { t: reached, reason } => {
+                c.time = reached;
+                let abs = c.start_time + reached;
+                (
+                    fmi2Discard,
+                    Some(format!("fmi2DoStep from t = {t} by {h:e} s: discarded after t = {abs} (fmi2LastSuccessfulTime): {reason}")),
+                )
+            }
+        };
         if self.logger.enabled(Category::Events) {
             if let Some(msg) = m.event_report() {
+                let at = c.start_time + c.time;
                 self.logger.log(
                     fmi2OK,
                     Category::Events,
-                    &format!("step to t = {}: {msg}", t + h),
+                    &format!("step to t = {at}: {msg}"),
                 );
             }
         }
-        Ok(())
+        Ok((status, note))
     }
 
     fn time(&self) -> f64 {
-        self.core.time
+        self.core.start_time + self.core.time
     }
 
     fn save_state(&self) -> Vec<u8> {

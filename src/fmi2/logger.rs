@@ -68,18 +68,24 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: with no categories all are switched; unknown names are an error.
-    pub fn set(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+    /// The names are taken one at a time (their count is the master's, nothing is sized by it).
+    pub fn set(
+        &mut self,
+        on: bool,
+        categories: impl Iterator<Item = String>,
+    ) -> Result<(), String> {
         self.logging_on = on;
-        if categories.is_empty() {
-            self.enabled = [on; 4];
-            return Ok(());
-        }
+        let mut any = false;
         for c in categories {
+            any = true;
             let i = CATEGORIES
                 .iter()
-                .position(|(n, _)| n == c)
+                .position(|(n, _)| *n == c)
                 .ok_or_else(|| format!("unknown log category '{c}'"))?;
             self.enabled[i] = on;
+        }
+        if !any {
+            self.enabled = [on; 4];
         }
         Ok(())
     }

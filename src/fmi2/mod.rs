@@ -1,6 +1,7 @@
 //! FMI 2.0 Co-Simulation layer, written once for all models: exported C functions, the
 //! instance state machine, value-reference dispatch, the logger, FMU-state
 //! get/set/serialize, and the modelDescription writer.
+pub mod carray;
 pub mod exports;
 pub mod instance;
 pub mod logger;

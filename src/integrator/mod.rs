@@ -66,12 +66,68 @@ pub struct Stats {
     pub events: u64,
 }
 
-/// Why integration failed.
+/// What bounded the step size when integration could not go on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepLimit {
+    /// The caller's `max_step`.
+    MaxStep,
+    /// The system's [`System::step_bound`].
+    SystemBound,
+    /// The error control.
+    ErrorControl,
+}
+
+/// Why integration failed. In every case the integrator is left consistent at its last
+/// accepted point `Integrator::t`, so it can be read or continued (with other inputs).
 #[derive(Clone, Debug, PartialEq)]
 pub enum IntegrationError {
-    StepSizeTooSmall { t: f64, h: f64 },
-    NonFinite { t: f64 },
-    TooManyEvents { t: f64 },
+    StepSizeTooSmall {
+        t: f64,
+        h: f64,
+    },
+    NonFinite {
+        t: f64,
+    },
+    TooManyEvents {
+        t: f64,
+    },
+    /// The step `h` allowed at `t` does not advance `t` in floating point (or hardly): time
+    /// would stop.
+    BelowResolution {
+        t: f64,
+        h: f64,
+        limit: StepLimit,
+    },
+    /// The call used up its budget of trial steps; `t` is the last accepted point.
+    BudgetExhausted {
+        t: f64,
+        steps: u64,
+    },
+}
+
+/// Most trial steps (accepted, rejected, redone to an event) one [`Integrator::advance`] call
+/// may take, whatever budget the caller asks for. At ~1 us a step (GearStage, callgrind ~4,600
+/// instructions) this bounds one call to a few seconds.
+pub const HARD_STEP_CAP: u64 = 5_000_000;
+
+/// Budget of trial steps for integrating over `span` \[s\] with steps no longer than
+/// `max_step` \[s\] and a fastest time scale `t_fast` \[s\] of the system (its shortest period
+/// or time constant; `INFINITY` if it has none): room for 1000 steps per `t_fast` and 4 per
+/// `max_step`, at least 10,000, at most [`HARD_STEP_CAP`]. The error control of a 5th-order
+/// method needs ~20 to ~300 steps per period from rtol 1e-8 to 1e-14, so a run that uses up
+/// the budget is not converging (step sizes collapsing, chattering).
+pub fn step_budget(span: f64, max_step: f64, t_fast: f64) -> u64 {
+    let need = 4.0 * span / max_step + 1000.0 * span / t_fast;
+    if need.is_finite() {
+        (10_000.0 + need).min(HARD_STEP_CAP as f64) as u64
+    } else {
+        HARD_STEP_CAP
+    }
+}
+
+/// Whether a step of `h` from `t` advances time by a resolvable amount (more than 4 ulps).
+pub fn resolvable(t: f64, h: f64) -> bool {
+    h > 4.0 * f64::EPSILON * t.abs() && t + h > t
 }
 
 impl std::fmt::Display for IntegrationError {
@@ -89,6 +145,21 @@ impl std::fmt::Display for IntegrationError {
                     "more than 1000 events at one instant near t = {t} s (chattering)"
                 )
             }
+            IntegrationError::BelowResolution { t, h, limit } => {
+                let by = match limit {
+                    StepLimit::MaxStep => "maxStep",
+                    StepLimit::SystemBound => "the model's step bound",
+                    StepLimit::ErrorControl => "the error control",
+                };
+                write!(
+                    f,
+                    "the step {h:e} s set by {by} is below the time resolution at t = {t} s"
+                )
+            }
+            IntegrationError::BudgetExhausted { t, steps } => write!(
+                f,
+                "stopped at t = {t} s after {steps} internal steps, the most one call may take"
+            ),
         }
     }
 }
@@ -212,6 +283,52 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         }
     }
 
+    /// Accepts `self`, an integrator read back from a serialized state, for continuing with
+    /// the tolerances and step limit of `fresh` (built from validated parameters). Refused
+    /// unless every number is finite and consistent: `h >= 0`, the dense output (if any) a
+    /// step of positive length ending at `t`, at most 1000 events at the current instant, and
+    /// `mode_ok` true for the current mode at `(t, y)` and the dense output's mode at its start.
+    pub fn restored(
+        self,
+        fresh: &Self,
+        mode_ok: impl Fn(&M, f64, &SVector<f64, N>) -> bool,
+    ) -> Result<Self, String> {
+        let finite = |v: &SVector<f64, N>| v.iter().all(|x| x.is_finite());
+        if !(self.t.is_finite() && finite(&self.y) && finite(&self.f)) {
+            return Err("solver state is not finite".into());
+        }
+        if !(self.h.is_finite() && self.h >= 0.0) {
+            return Err(format!("solver step {} is not a step size", self.h));
+        }
+        if self.events_here > 1000 {
+            return Err("solver event counter out of range".into());
+        }
+        if !mode_ok(&self.mode, self.t, &self.y) {
+            return Err("discrete state (mode) is not valid at the solver state".into());
+        }
+        if let Some(d) = &self.dense {
+            let ends_at_t = (d.t0 + d.h - self.t).abs() <= 1e-9 * (d.h + self.t.abs());
+            if !(d.t0.is_finite()
+                && d.h.is_finite()
+                && d.h > 0.0
+                && d.r.iter().all(finite)
+                && (d.t0 + d.h >= self.t || ends_at_t)
+                && d.t0 <= self.t)
+            {
+                return Err("solver dense output is not consistent with its state".into());
+            }
+            if !mode_ok(&d.mode, d.t0, &d.r[0]) {
+                return Err("discrete state of the dense output is not valid".into());
+            }
+        }
+        Ok(Integrator {
+            rtol: fresh.rtol,
+            atol: fresh.atol,
+            max_step: fresh.max_step,
+            ..self
+        })
+    }
+
     /// Re-evaluates `f` at the current point, after the system's inputs changed.
     pub fn refresh<S: System<N, Mode = M>>(&mut self, sys: &S) {
         self.f = sys.rhs(&self.mode, self.t, &self.y);
@@ -267,13 +384,18 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
 
     /// Integrates until the current point reaches `t_end`. With `clip` the last step ends
     /// exactly at `t_end`; without it the last step may run past `t_end` (read the state
-    /// there with [`Integrator::state_at`]).
+    /// there with [`Integrator::state_at`]). At most `budget` trial steps are taken (and never
+    /// more than [`HARD_STEP_CAP`]); every error leaves the integrator at its last accepted
+    /// point.
     pub fn advance<S: System<N, Mode = M>>(
         &mut self,
         sys: &S,
         t_end: f64,
         clip: bool,
+        budget: u64,
     ) -> Result<(), IntegrationError> {
+        let budget = budget.min(HARD_STEP_CAP);
+        let mut trials: u64 = 0;
         if let Some(d) = &self.dense {
             if !clip && t_end <= self.t && t_end >= d.t0 {
                 return Ok(());
@@ -287,10 +409,29 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             if self.h <= 0.0 {
                 self.h = self.initial_step(sys, t_end - self.t);
             }
-            let mut h = self
-                .h
-                .min(self.max_step)
-                .min(sys.step_bound(&self.mode, self.t, &self.y));
+            if trials >= budget {
+                return Err(IntegrationError::BudgetExhausted {
+                    t: self.t,
+                    steps: trials,
+                });
+            }
+            trials += 1;
+            let bound = sys.step_bound(&self.mode, self.t, &self.y);
+            let mut h = self.h.min(self.max_step).min(bound);
+            if !resolvable(self.t, h) {
+                let limit = if h == self.max_step {
+                    StepLimit::MaxStep
+                } else if h == bound {
+                    StepLimit::SystemBound
+                } else {
+                    StepLimit::ErrorControl
+                };
+                return Err(IntegrationError::BelowResolution {
+                    t: self.t,
+                    h,
+                    limit,
+                });
+            }
             let mut clipped = false;
             if clip && self.t + h >= t_end - tiny(t_end) {
                 h = t_end - self.t;

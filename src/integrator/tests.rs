@@ -58,7 +58,7 @@ fn oscillator_matches_closed_form() {
     let mut worst: f64 = 0.0;
     for i in 1..=200 {
         let t = i as f64 * 1e-3;
-        it.advance(&sys, t, false).unwrap();
+        it.advance(&sys, t, false, HARD_STEP_CAP).unwrap();
         let (y, _) = it.state_at(t);
         worst = worst.max((y[0] - (w * t).cos()).abs());
     }
@@ -80,7 +80,8 @@ fn free_running_output_does_not_change_internal_steps() {
         );
         let n = (0.1 / dt).round() as usize;
         for i in 1..=n {
-            it.advance(&sys, i as f64 * dt, false).unwrap();
+            it.advance(&sys, i as f64 * dt, false, HARD_STEP_CAP)
+                .unwrap();
         }
         (it.state_at(0.1).0, it.stats.steps)
     };
@@ -106,7 +107,7 @@ fn bounce_times_are_located_to_1e12() {
         atol2(1e-12),
         0.05,
     );
-    it.advance(&sys, 10.0, true).unwrap();
+    it.advance(&sys, 10.0, true, HARD_STEP_CAP).unwrap();
     let n = it.mode;
     let expect = ((10.0 - t1) / (2.0 * t1)).floor() as u32 + 1;
     assert_eq!(n, expect);
@@ -131,7 +132,7 @@ fn rollback_restores_mode_and_state_inside_last_step() {
         atol2(1e-12),
         0.05,
     );
-    it.advance(&sys, 0.3, false).unwrap();
+    it.advance(&sys, 0.3, false, HARD_STEP_CAP).unwrap();
     let t_mid = 0.3;
     let (y, m) = it.state_at(t_mid);
     it.rollback(&sys, t_mid);

@@ -18,8 +18,10 @@
 //! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
-use super::{table, InputSignal, Kind, Model, ModelError, Variable};
-use crate::integrator::{Integrator, System, MAX_INDICATORS};
+use super::{table, InputSignal, Kind, Model, ModelError, StepEnd, Variable};
+use crate::integrator::{
+    step_budget, IntegrationError, Integrator, System, HARD_STEP_CAP, MAX_INDICATORS,
+};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::harmonics::Harmonics;
 use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
@@ -28,9 +30,19 @@ use crate::physics::transmission_error::{TransmissionError, N_TE};
 use crate::physics::{reduced_mass, static_mesh_force};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
 
 /// Indicator samples per period of the fastest transmission-error term.
 const TE_SAMPLES_PER_PERIOD: f64 = 32.0;
+
+/// Shortest time scale \[s\] (period or time constant) a GearStage may have: below it the
+/// parameters describe no gear (a 1e-12 s mesh period is a 1 THz vibration) and the solver
+/// would need more steps than one call may take. Checked at initialization.
+pub const MIN_TIME_SCALE: f64 = 1e-12;
+/// Largest tooth count accepted.
+pub const MAX_TEETH: f64 = 10_000.0;
+/// Largest `|te.order[j]|` accepted (8 mesh harmonics of a 10,000-tooth pinion is 8e4).
+pub const MAX_TE_ORDER: f64 = 1e5;
 
 /// Value references. Row `vr` of [`GearStage::variables`].
 pub mod vr {
@@ -522,6 +534,57 @@ impl Mesh {
         m
     }
 
+    /// Whether `m` is a discrete state this mesh can be in at `(t, y)` (for FMU states read
+    /// back): a contact kind that exists for this backlash, a `noPulling` regime only where
+    /// the force law has regimes, a stiffness segment within one of the phase's own.
+    fn mode_is_valid(&self, m: &Mode, t: f64, y: &State) -> bool {
+        let contact_ok = (m.contact == Contact::TwoFlank) == (self.b == 0.0);
+        let regime_ok = self.damping.has_regimes(m.contact) || m.regime == Regime::Full;
+        let phase = self.phase(t, y);
+        let seg_ok = if self.stiffness.is_piecewise() {
+            phase.is_finite() && (m.seg.saturating_sub(self.stiffness.segment_of(phase))).abs() <= 1
+        } else {
+            m.seg == 0
+        };
+        contact_ok && regime_ok && seg_ok
+    }
+
+    /// Fastest time scale of the model at `(t, y)` \[s\] and the parameter that sets it:
+    /// the contact natural period `2*pi*sqrt(m_red/k_max)`, the damping time constants
+    /// `m_red/d` and `m_red/d_gap`, the mesh period `2*pi/(n*z_a*|theta'|)` of a varying
+    /// stiffness with `n` harmonics (piecewise models count as 8) and the period
+    /// `2*pi/(o_max*|theta'|)` of the fastest TE term. Sizes the step budget of a doStep and
+    /// is checked against [`MIN_TIME_SCALE`] at initialization.
+    fn time_scale(&self, t: f64, y: &State) -> (f64, &'static str) {
+        let m_red = 1.0 / self.inv_m;
+        let speed_var = if self.time_driven {
+            "w_ref"
+        } else {
+            "w_a_start"
+        };
+        let th_dot = self.theta(t, y).1.abs();
+        let n_k = match &self.stiffness {
+            Stiffness::Constant { .. } => 0.0,
+            Stiffness::Fourier { n, .. } => *n as f64,
+            Stiffness::Piecewise(_) => 8.0,
+        };
+        let stiffness_var = match &self.stiffness {
+            Stiffness::Piecewise(_) => "mesh.k_max",
+            _ => "mesh.k_mean",
+        };
+        let candidates = [
+            (TAU * (m_red / self.k_ref()).sqrt(), stiffness_var),
+            (m_red / self.damping.d, "mesh.d"),
+            (m_red / self.damping.d_gap, "mesh.d_gap"),
+            (TAU / (n_k * self.z_a * th_dot), speed_var),
+            (TAU / (self.te_max_order * th_dot), speed_var),
+        ];
+        candidates
+            .into_iter()
+            .filter(|c| !c.0.is_nan())
+            .fold((f64::INFINITY, ""), |a, c| if c.0 < a.0 { c } else { a })
+    }
+
     /// Largest stiffness of the model \[N/m\].
     fn k_ref(&self) -> f64 {
         self.stiffness.max()
@@ -649,6 +712,19 @@ fn positive(values: &[f64], v: u32) -> Result<f64, ModelError> {
         Err(ModelError::var(
             name(v),
             format!("must be finite and > 0, got {x}"),
+        ))
+    }
+}
+
+/// A tooth count: 1 to [`MAX_TEETH`].
+fn teeth(values: &[f64], v: u32) -> Result<f64, ModelError> {
+    let z = param(values, v);
+    if (1.0..=MAX_TEETH).contains(&z) {
+        Ok(z)
+    } else {
+        Err(ModelError::var(
+            name(v),
+            format!("must be between 1 and {MAX_TEETH}, got {z}"),
         ))
     }
 }
@@ -795,8 +871,8 @@ impl Model for GearStage {
         let j_b = positive(values, vr::J_B)?;
         let rb_a = positive(values, vr::RB_A)?;
         let rb_b = positive(values, vr::RB_B)?;
-        let z_a = positive(values, vr::Z_A)?;
-        positive(values, vr::Z_B)?;
+        let z_a = teeth(values, vr::Z_A)?;
+        teeth(values, vr::Z_B)?;
         let b = 0.5 * non_negative(values, vr::BACKLASH)?;
         let damping = MeshDamping {
             d: non_negative(values, vr::D)?,
@@ -813,9 +889,19 @@ impl Model for GearStage {
         let w_ref = finite(values, vr::W_REF)?;
         let phase0 = finite(values, vr::PHASE0)?;
         let stiffness = build_stiffness(values)?;
+        let orders = array::<N_TE>(values, vr::TE_ORDER)?;
+        if let Some(j) = orders.iter().position(|o| o.abs() > MAX_TE_ORDER) {
+            return Err(ModelError::var(
+                name(vr::TE_ORDER + j as u32),
+                format!(
+                    "|order| must be <= {MAX_TE_ORDER:e} per pinion revolution, got {:e}",
+                    orders[j]
+                ),
+            ));
+        }
         let te = TransmissionError::new(
             &array::<N_TE>(values, vr::TE_AMPLITUDE)?,
-            &array::<N_TE>(values, vr::TE_ORDER)?,
+            &orders,
             &array::<N_TE>(values, vr::TE_PHASE)?,
             z_a,
             phase0,
@@ -831,6 +917,12 @@ impl Model for GearStage {
             ));
         }
         let max_step = positive(values, vr::MAX_STEP)?;
+        if max_step < MIN_TIME_SCALE {
+            return Err(ModelError::var(
+                "maxStep",
+                format!("{max_step:e} s is below {MIN_TIME_SCALE:e} s, the time resolution of the model (every step must advance time measurably)"),
+            ));
+        }
         for (i, u) in inputs.iter().enumerate() {
             if !u.value.is_finite() {
                 return Err(ModelError::var(
@@ -885,6 +977,19 @@ impl Model for GearStage {
             y[DELTA] = x_eq + e;
             y[DDELTA] = de * th_dot;
         }
+        let (ts, var) = sys.time_scale(t0, &y);
+        if ts < MIN_TIME_SCALE {
+            return Err(ModelError::var(
+                var,
+                format!("makes the fastest time scale of the model {ts:e} s (mesh natural period, damping time constant m_red/d, mesh or TE period at the start speed), below {MIN_TIME_SCALE:e} s: no solver can follow it"),
+            ));
+        }
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err(ModelError::var(
+                "delta_start",
+                "the start state is not finite (start torques or equilibrium out of range)",
+            ));
+        }
         let mode = sys.consistent_mode(None, t0, &y);
         // Tolerances: angles, speeds and energies relative (rtol) with an absolute floor of
         // rtol*nominal; the mesh deflection and its rate absolute only, rtol*L and rtol*L*w_n,
@@ -921,21 +1026,73 @@ impl Model for GearStage {
         Ok(gs)
     }
 
-    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError> {
+        let target = t + h;
+        let needed = h / self.integ.max_step;
+        if needed > HARD_STEP_CAP as f64 {
+            return Err(ModelError::var(
+                "maxStep",
+                format!("a communication step of {h:e} s needs at least {needed:.3e} internal steps of maxStep = {:e} s, more than the {HARD_STEP_CAP} one fmi2DoStep may take: use shorter communication steps or a larger maxStep", self.integ.max_step),
+            ));
+        }
         let u = [inputs[0], inputs[1]];
         let changed = !InputSignal::all_same(&u, &self.sys.inputs);
         if changed {
             self.sys.inputs = u;
             self.integ.rollback(&self.sys, self.t);
         }
-        let target = t + h;
         self.mode_before = self.integ.state_at(self.t).1;
-        self.integ
-            .advance(&self.sys, target, changed)
-            .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
-        self.t = target;
+        let t_fast = self.sys.time_scale(self.integ.t, &self.integ.y).0;
+        let budget = step_budget(h, self.integ.max_step, t_fast);
+        let end = match self.integ.advance(&self.sys, target, changed, budget) {
+            Ok(()) => {
+                self.t = target;
+                StepEnd::Complete
+            }
+            Err(IntegrationError::BudgetExhausted { t: reached, steps }) => {
+                self.t = reached;
+                StepEnd::Partial {
+                    t: reached,
+                    reason: format!("{steps} internal steps (the budget for a {h:e} s step at the model's fastest time scale {t_fast:.3e} s) only reached t = {reached} s: the steps are collapsing (forces or speeds out of range, or chattering contact)"),
+                }
+            }
+            Err(e) => return Err(ModelError::msg(format!("integration failed: {e}"))),
+        };
         self.out = self.outputs(inputs);
-        Ok(())
+        Ok(end)
+    }
+
+    fn restored(self, fresh: Self, inputs: &[InputSignal]) -> Result<Self, ModelError> {
+        let bad = |what: &str| ModelError::msg(format!("FMU state refused: {what}"));
+        let sys = Mesh {
+            inputs: self.sys.inputs,
+            ..fresh.sys
+        };
+        if !sys.inputs.iter().all(|u| {
+            u.value.is_finite() && u.t_ref.is_finite() && u.der.iter().all(|d| d.is_finite())
+        }) {
+            return Err(bad("solver inputs are not finite"));
+        }
+        let mode_ok = |m: &Mode, t: f64, y: &State| sys.mode_is_valid(m, t, y);
+        let integ = self
+            .integ
+            .restored(&fresh.integ, mode_ok)
+            .map_err(|e| bad(&e))?;
+        if !(self.t.is_finite() && self.t <= integ.t + 1e-9 * (1.0 + integ.t.abs())) {
+            return Err(bad("communication time is not covered by the solver state"));
+        }
+        if !mode_ok(&self.mode_before, self.t, &integ.state_at(self.t).0) {
+            return Err(bad("previous discrete state is not valid"));
+        }
+        let mut gs = GearStage {
+            sys,
+            integ,
+            t: self.t,
+            out: Vec::new(),
+            mode_before: self.mode_before,
+        };
+        gs.out = gs.outputs(inputs);
+        Ok(gs)
     }
 
     fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {

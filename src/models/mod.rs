@@ -141,6 +141,15 @@ impl std::fmt::Display for ModelError {
     }
 }
 
+/// How far a [`Model::do_step`] got.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepEnd {
+    /// Reached `t + h`.
+    Complete,
+    /// Stopped at local time `t` < `t + h` (state valid there), for the reason given.
+    Partial { t: f64, reason: String },
+}
+
 /// Static information and behaviour of one FMU model.
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Model name and FMI `modelIdentifier`.
@@ -153,6 +162,9 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// Builds the model from the parameter values (`values[vr]`) and the inputs at `t0`,
     /// validating every parameter. `tolerance` is the master's, if it gave one.
+    ///
+    /// Times given to a model are *local*: seconds since the start of the experiment (the FMI
+    /// layer subtracts `startTime`), so start times like 1.7e9 s lose no resolution.
     fn initialize(
         values: &[f64],
         inputs: &[InputSignal],
@@ -160,8 +172,16 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         tolerance: Option<f64>,
     ) -> Result<Self, ModelError>;
 
-    /// Advances from `t` to `t + h` with the given inputs.
-    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError>;
+    /// Advances from `t` to `t + h` with the given inputs. The work is bounded: a model
+    /// that cannot reach `t + h` within its step budget stops at the last time it reached
+    /// ([`StepEnd::Partial`]); what cannot be solved at all is an error.
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError>;
+
+    /// Accepts a model deserialized from an FMU state, given `fresh`, the model that
+    /// `initialize` builds from the same (validated) parameters. Everything derived from the
+    /// parameters is taken from `fresh`; the dynamic state is taken from `self` only after
+    /// every index, count and value of it has been checked. A state that fails is refused.
+    fn restored(self, fresh: Self, inputs: &[InputSignal]) -> Result<Self, ModelError>;
 
     /// Value of output `vr` at the current time.
     fn output(&self, vr: u32, inputs: &[InputSignal]) -> f64;
