@@ -592,7 +592,9 @@ impl<M: Model> FmuInstance for Instance<M> {
                 "fmi2DoStep: communicationStepSize = {h:e} s is below the time resolution at t = {t} s (the end of the step rounds to its start)"
             ));
         }
-        let local = c.time;
+        // The step runs from the master's communication point, in local time: `t - start` is
+        // exact while t <= 2*start (Sterbenz), and otherwise as exact as the master's `t`.
+        let local = t - c.start_time;
         let m = c.model.as_mut().expect("model exists in step mode");
         let end = m
             .do_step(&c.inputs, local, h)
@@ -604,6 +606,7 @@ impl<M: Model> FmuInstance for Instance<M> {
             }
             StepEnd::Partial { t: reached, reason } => {
                 c.time = reached;
+
                 let abs = c.start_time + reached;
                 (
                     fmi2Discard,

@@ -94,10 +94,10 @@ impl Logger {
         self.logging_on && (self.enabled[cat as usize] || self.enabled[Category::All as usize])
     }
 
-    /// Sends a message. Errors are always sent (a master that switched logging off still
-    /// learns why a call failed); other categories only when enabled.
+    /// Sends a message. Errors and discards are always sent (a master that switched logging
+    /// off still learns why a call failed or stopped early); other categories only when enabled.
     pub fn log(&self, status: fmi2Status, cat: Category, msg: &str) {
-        let forced = cat == Category::Error;
+        let forced = cat == Category::Error || status >= fmi2Discard;
         if !(forced || self.enabled(cat)) {
             return;
         }

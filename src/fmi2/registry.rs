@@ -5,7 +5,7 @@ use super::instance::{FmuInstance, Instance};
 use super::logger::Logger;
 use super::model_description::model_description;
 use crate::models::gear_stage::GearStage;
-use crate::models::Model;
+use crate::models::{Model, Variable};
 
 /// One model as the FMI layer sees it.
 pub struct Entry {
@@ -13,6 +13,7 @@ pub struct Entry {
     pub guid: &'static str,
     pub make: fn(Logger) -> Box<dyn FmuInstance>,
     pub xml: fn() -> String,
+    pub variables: fn() -> &'static [Variable],
 }
 
 const fn entry<M: Model>() -> Entry {
@@ -24,6 +25,7 @@ const fn entry<M: Model>() -> Entry {
         guid: M::GUID,
         make: make::<M>,
         xml: model_description::<M>,
+        variables: M::variables,
     }
 }
 

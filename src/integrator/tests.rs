@@ -141,3 +141,67 @@ fn rollback_restores_mode_and_state_inside_last_step() {
     assert_eq!(it.mode, m);
     assert!((y[0] - (1.0 - 0.5 * 9.81 * 0.09)).abs() < 1e-9);
 }
+
+#[test]
+fn a_budget_stops_at_the_last_accepted_point_and_the_run_can_go_on() {
+    let sys = Osc(2.0 * std::f64::consts::PI * 50.0);
+    let new = || {
+        Integrator::new(
+            &sys,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            (),
+            atol2(1e-10),
+            atol2(1e-12),
+            1e-5,
+        )
+    };
+    let mut it = new();
+    match it.advance(&sys, 0.01, true, 100) {
+        Err(IntegrationError::BudgetExhausted { t, steps }) => {
+            assert_eq!(steps, 100);
+            assert_eq!(t, it.t);
+            assert!(t > 0.0 && t < 0.01);
+        }
+        other => panic!("expected the budget to run out, got {other:?}"),
+    }
+    // Continuing from there gives the same end state as one unlimited call.
+    it.advance(&sys, 0.01, true, HARD_STEP_CAP).unwrap();
+    let mut once = new();
+    once.advance(&sys, 0.01, true, HARD_STEP_CAP).unwrap();
+    assert!((it.y - once.y).norm() < 1e-9, "{} vs {}", it.y, once.y);
+}
+
+#[test]
+fn a_step_below_the_time_resolution_is_an_error_not_a_hang() {
+    let sys = Osc(1.0);
+    // At t = 1e6 s an ulp is 1.2e-10 s: a max_step of 1e-12 s cannot advance time.
+    let mut it = Integrator::new(
+        &sys,
+        1e6,
+        Vector2::new(1.0, 0.0),
+        (),
+        atol2(1e-10),
+        atol2(1e-12),
+        1e-12,
+    );
+    let r = it.advance(&sys, 1e6 + 1.0, true, HARD_STEP_CAP);
+    assert_eq!(
+        r,
+        Err(IntegrationError::BelowResolution {
+            t: 1e6,
+            h: 1e-12,
+            limit: StepLimit::MaxStep
+        })
+    );
+    assert!(r.unwrap_err().to_string().contains("maxStep"));
+}
+
+#[test]
+fn the_step_budget_grows_with_the_work_and_is_capped() {
+    assert_eq!(step_budget(1e-3, 1e-4, f64::INFINITY), 10_040);
+    assert_eq!(step_budget(1e-3, 1e-4, 1e-4), 20_040);
+    assert_eq!(step_budget(1e300, 1e-4, 1e-4), HARD_STEP_CAP);
+    assert_eq!(step_budget(1.0, 0.0, f64::INFINITY), HARD_STEP_CAP);
+    assert!(!resolvable(1e16, 1.0) && resolvable(1.7e9, 1e-5) && !resolvable(0.5, 1e-308));
+}

@@ -3,9 +3,19 @@ import math
 import os
 import pathlib
 
+import ctypes
+
 import fmpy
 import numpy as np
 import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 GEARSTAGE = str(ROOT / "dist" / "GearStage.fmu")
@@ -59,3 +69,65 @@ def read_scenario(name):
     ints = {"excitation", "mesh.stiffnessModel", "z_a", "z_b"}
     sv = {k: (bool(v) if k in bools else int(v) if k in ints else v) for k, v in vals.items()}
     return stop, step, sv
+
+
+class Harness:
+    """One extracted FMU; makes instances whose log messages are collected."""
+
+    def __init__(self, fmu):
+        self.md = read_model_description(fmu)
+        self.dir = extract(fmu)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self._cb = fmi2CallbackFunctions()
+        self._cb.logger = fmi2CallbackLoggerTYPE(self._log)
+        libc = ctypes.CDLL(None)
+        self._cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(libc.calloc)
+        self._cb.freeMemory = fmi2CallbackFreeMemoryTYPE(libc.free)
+
+    def _log(self, env, name, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+    def slave(self, name="gear", guid=None, logging=False):
+        s = FMU2Slave(
+            guid=guid or self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate(callbacks=self._cb, loggingOn=logging)
+        return s
+
+    def start(self, params=None, name="gear"):
+        s = self.slave(name)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        self.set(s, params or {})
+        s.exitInitializationMode()
+        return s
+
+    def set(self, s, params):
+        for k, v in params.items():
+            if isinstance(v, bool):
+                s.setBoolean([self.vr[k]], [v])
+            elif isinstance(v, int):
+                s.setInteger([self.vr[k]], [v])
+            else:
+                s.setReal([self.vr[k]], [v])
+
+    def run(self, s, t0, n, h, names):
+        out = []
+        t = t0
+        for _ in range(n):
+            s.doStep(t, h)
+            t += h
+            out.append(s.getReal([self.vr[k] for k in names]))
+        return np.array(out), t
+
+    def last_error(self):
+        errs = [m for m in self.messages if m[0] >= 3]
+        return errs[-1][2] if errs else ""
+
+    def last_warning_or_error(self):
+        msgs = [m for m in self.messages if m[0] >= 1]
+        return msgs[-1][2] if msgs else ""

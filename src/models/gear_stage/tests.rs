@@ -72,3 +72,76 @@ fn equilibrium_start_has_no_transient() {
     assert_eq!(m.output(vr::CONTACT, &u), 1.0);
     assert_eq!(m.output(vr::IMPACTS, &u), 0.0);
 }
+
+#[test]
+fn ranges_that_make_the_model_unsolvable_are_refused_by_name() {
+    // The issue-6 values that made fmi2DoStep loop for ever.
+    for (v_ref, value, name) in [
+        (vr::MAX_STEP, 1e-308, "maxStep"),
+        (vr::MAX_STEP, 5e-324, "maxStep"),
+        (vr::TE_ORDER, 1e308, "te.order[1]"),
+        (vr::TE_ORDER, -1e308, "te.order[1]"),
+        (vr::TE_ORDER, 1e30, "te.order[1]"),
+        (vr::W_A_START, 1e30, "w_a_start"),
+        (vr::D_GAP, 1e308, "mesh.d_gap"),
+        (vr::Z_A, 2147483647.0, "z_a"),
+        (vr::Z_B, 0.0, "z_b"),
+        (vr::K_MEAN, 1e40, "mesh.k_mean"),
+    ] {
+        let mut v = defaults();
+        v[v_ref as usize] = value;
+        let e = GearStage::initialize(&v, &inputs(0.0, 0.0), 0.0, None).unwrap_err();
+        assert_eq!(e.variable.as_deref(), Some(name), "{name} = {value}: {e}");
+    }
+    // Time-driven: the reference speed sets the mesh period.
+    let mut v = defaults();
+    v[vr::EXCITATION as usize] = 2.0;
+    v[vr::W_REF as usize] = 1e30;
+    let e = GearStage::initialize(&v, &inputs(0.0, 0.0), 0.0, None).unwrap_err();
+    assert_eq!(e.variable.as_deref(), Some("w_ref"));
+}
+
+#[test]
+fn a_step_that_needs_more_than_the_hard_cap_is_refused_and_a_collapsing_one_is_discarded() {
+    let u = inputs(0.0, 0.0);
+    let mut m = GearStage::initialize(&defaults(), &u, 0.0, None).unwrap();
+    let e = m.do_step(&u, 0.0, 1e300).unwrap_err();
+    assert_eq!(e.variable.as_deref(), Some("maxStep"));
+    // 1e15 N.m on the pinion: the speed and so the mesh frequency explode, the steps collapse.
+    let big = inputs(1e15, 0.0);
+    let mut t = 0.0;
+    let end = loop {
+        match m.do_step(&big, t, 1e-3).unwrap() {
+            StepEnd::Complete => t += 1e-3,
+            partial => break partial,
+        }
+        assert!(t < 1.0, "1 s under 1e15 N.m without running out of budget");
+    };
+    let StepEnd::Partial { t: reached, reason } = end else {
+        unreachable!()
+    };
+    assert!(reached >= t && reached < t + 1e-3, "{reached}");
+    assert!(reason.contains("internal steps"), "{reason}");
+    // The model is consistent at the reached time: its outputs are finite.
+    assert!(m.output(vr::W_A, &big).is_finite());
+}
+
+#[test]
+fn a_restored_model_takes_its_parameters_from_the_rebuilt_one() {
+    let u = inputs(50.0, -300.0);
+    let mut m = GearStage::initialize(&defaults(), &u, 0.0, None).unwrap();
+    m.do_step(&u, 0.0, 2e-3).unwrap();
+    let fresh = GearStage::initialize(&defaults(), &u, 0.0, None).unwrap();
+    let back = m.clone().restored(fresh.clone(), &u).unwrap();
+    assert_eq!(back, m);
+    // A forged dynamic state is refused: a non-finite state, a step size, an impossible mode.
+    let mut bad = m.clone();
+    bad.integ.y[0] = f64::NAN;
+    assert!(bad.restored(fresh.clone(), &u).is_err());
+    let mut bad = m.clone();
+    bad.integ.mode.contact = Contact::TwoFlank; // there is backlash
+    assert!(bad.restored(fresh.clone(), &u).is_err());
+    let mut bad = m.clone();
+    bad.t = m.integ.t + 1.0; // communication time beyond the solver state
+    assert!(bad.restored(fresh, &u).is_err());
+}

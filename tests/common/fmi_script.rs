@@ -1,0 +1,335 @@
+//! Interprets bytes as a sequence of FMI 2.0 calls with arguments on the models of the
+//! registry, through the exported `fmi2*` functions themselves: the fuzz target
+//! (`tests/fuzz/fuzz_targets/fmi_calls.rs`, `cargo fuzz`) and the regression test
+//! (`tests/fuzz_regressions.rs`) share it.
+//!
+//! Each call must return a valid status (0..=4); an `fmi2Fatal` (a caught panic) is a
+//! finding too, so `run` panics on it and the fuzzer records the input. Memory safety,
+//! aborts and hangs are found by the fuzzer itself (sanitizer, crash, `-timeout`).
+#![allow(dead_code)]
+use gearfmu::fmi2::exports::*;
+use gearfmu::fmi2::registry::MODELS;
+use gearfmu::fmi2::types::*;
+use std::ffi::CString;
+
+/// Numbers worth trying: boundaries of the ranges the models check, and the exact values
+/// of the issue-6 findings.
+const INTERESTING: [f64; 24] = [
+    0.0,
+    1.0,
+    -1.0,
+    0.5,
+    1e-3,
+    1e-4,
+    1e-6,
+    14.0,
+    2.0,
+    1e-308,
+    5e-324,
+    1e308,
+    -1e308,
+    1e30,
+    1e15,
+    1e300,
+    1e16,
+    1.7e9,
+    2147483647.0,
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    151.84,
+    5e8,
+];
+
+struct Bytes<'a> {
+    data: &'a [u8],
+    pos: usize,
+}
+
+impl Bytes<'_> {
+    fn u8(&mut self) -> u8 {
+        let b = self.data.get(self.pos).copied().unwrap_or(0);
+        self.pos += 1;
+        b
+    }
+    fn done(&self) -> bool {
+        self.pos >= self.data.len()
+    }
+    fn u32(&mut self) -> u32 {
+        u32::from_le_bytes([self.u8(), self.u8(), self.u8(), self.u8()])
+    }
+    fn f64(&mut self) -> f64 {
+        match self.u8() % 4 {
+            0 | 1 => INTERESTING[self.u8() as usize % INTERESTING.len()],
+            2 => (self.u8() as f64 - 128.0) * 10f64.powi(self.u8() as i32 % 20 - 10),
+            _ => f64::from_le_bytes(std::array::from_fn(|_| self.u8())),
+        }
+    }
+    /// A step size: mostly short, sometimes anything.
+    fn step(&mut self) -> f64 {
+        match self.u8() % 8 {
+            0 => self.f64(),
+            k => 10f64.powi(-(k as i32) - 1),
+        }
+    }
+}
+
+fn check(status: fmi2Status, what: &str) -> fmi2Status {
+    assert!(
+        status <= fmi2Fatal,
+        "{what} returned the invalid status {status}"
+    );
+    assert_ne!(
+        status, fmi2Fatal,
+        "{what} returned fmi2Fatal (an internal error)"
+    );
+    status
+}
+
+struct Slot {
+    c: fmi2Component,
+    model: usize,
+    time: f64,
+    states: Vec<fmi2FMUstate>,
+}
+
+/// Runs the calls encoded in `data`. Panics on an invalid status or an `fmi2Fatal`.
+pub fn run(data: &[u8]) {
+    let mut b = Bytes { data, pos: 0 };
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let mut slots: Vec<Slot> = Vec::new();
+    let mut ops = 0;
+    while !b.done() && ops < 200 {
+        ops += 1;
+        let op = b.u8() % 16;
+        if op == 0 || slots.is_empty() {
+            if slots.len() < 3 {
+                let model = b.u8() as usize % MODELS.len();
+                let guid = CString::new(MODELS[model].guid).unwrap();
+                // SAFETY: valid strings and callbacks that outlive the call.
+                let c = unsafe {
+                    fmi2Instantiate(
+                        c"fuzz".as_ptr(),
+                        fmi2CoSimulation,
+                        guid.as_ptr(),
+                        std::ptr::null(),
+                        &callbacks,
+                        0,
+                        (b.u8() & 1) as fmi2Boolean,
+                    )
+                };
+                assert!(!c.is_null(), "instantiate");
+                slots.push(Slot {
+                    c,
+                    model,
+                    time: 0.0,
+                    states: Vec::new(),
+                });
+            }
+            continue;
+        }
+        let k = b.u8() as usize % slots.len();
+        let n_vars = (MODELS[slots[k].model].variables)().len() as u32;
+        let s = &mut slots[k];
+        let c = s.c;
+        // A value reference: mostly valid, sometimes not.
+        let vr = |b: &mut Bytes| {
+            if b.u8() < 240 {
+                b.u8() as u32 % n_vars
+            } else {
+                b.u32()
+            }
+        };
+        // SAFETY (every block below): `c` is a live instance; every array passed holds the
+        // number of elements passed with it.
+        match op {
+            1 => {
+                let (tol, start, stop) = (b.f64(), b.f64(), b.f64());
+                let st = unsafe {
+                    fmi2SetupExperiment(
+                        c,
+                        (b.u8() & 1) as i32,
+                        tol,
+                        start,
+                        (b.u8() & 1) as i32,
+                        stop,
+                    )
+                };
+                if check(st, "fmi2SetupExperiment") == fmi2OK {
+                    s.time = start;
+                }
+            }
+            2 => {
+                check(unsafe { fmi2EnterInitializationMode(c) }, "enter");
+            }
+            3 => {
+                check(unsafe { fmi2ExitInitializationMode(c) }, "exit");
+            }
+            4..=6 => {
+                let n = 1 + b.u8() as usize % 4;
+                let refs: Vec<u32> = (0..n).map(|_| vr(&mut b)).collect();
+                let vals: Vec<f64> = (0..n).map(|_| b.f64()).collect();
+                let st = unsafe {
+                    match op {
+                        4 => fmi2SetReal(c, refs.as_ptr(), n, vals.as_ptr()),
+                        5 => {
+                            let iv: Vec<i32> = vals.iter().map(|&x| x as i32).collect();
+                            fmi2SetInteger(c, refs.as_ptr(), n, iv.as_ptr())
+                        }
+                        _ => {
+                            let bv: Vec<i32> = vals.iter().map(|&x| (x != 0.0) as i32).collect();
+                            fmi2SetBoolean(c, refs.as_ptr(), n, bv.as_ptr())
+                        }
+                    }
+                };
+                check(st, "set");
+            }
+            7 => {
+                let n = 1 + b.u8() as usize % 4;
+                let refs: Vec<u32> = (0..n).map(|_| vr(&mut b)).collect();
+                let mut r = vec![0.0; n];
+                let mut i = vec![0; n];
+                unsafe {
+                    check(fmi2GetReal(c, refs.as_ptr(), n, r.as_mut_ptr()), "getReal");
+                    check(
+                        fmi2GetInteger(c, refs.as_ptr(), n, i.as_mut_ptr()),
+                        "getInteger",
+                    );
+                    check(
+                        fmi2GetBoolean(c, refs.as_ptr(), n, i.as_mut_ptr()),
+                        "getBoolean",
+                    );
+                }
+            }
+            8 | 9 => {
+                let t = if b.u8() < 230 { s.time } else { b.f64() };
+                let h = b.step();
+                let st = check(unsafe { fmi2DoStep(c, t, h, 0) }, "fmi2DoStep");
+                let mut now = 0.0;
+                unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut now) };
+                if st == fmi2OK || st == fmi2Discard {
+                    s.time = now;
+                }
+            }
+            10 => {
+                let mut st: fmi2FMUstate = std::ptr::null_mut();
+                if check(unsafe { fmi2GetFMUstate(c, &mut st) }, "get state") == fmi2OK {
+                    s.states.push(st);
+                }
+            }
+            11 => {
+                if let Some(&st) = s.states.get(b.u8() as usize % s.states.len().max(1)) {
+                    if check(unsafe { fmi2SetFMUstate(c, st) }, "set state") == fmi2OK {
+                        unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut s.time) };
+                    }
+                }
+            }
+            12 => {
+                // Serialize, corrupt (flip, overwrite, truncate or extend), deserialize, restore.
+                let Some(&st) = s.states.first() else {
+                    continue;
+                };
+                let mut size = 0usize;
+                if check(
+                    unsafe { fmi2SerializedFMUstateSize(c, st, &mut size) },
+                    "size",
+                ) != fmi2OK
+                {
+                    continue;
+                }
+                let mut buf = vec![0u8; size];
+                unsafe { fmi2SerializeFMUstate(c, st, buf.as_mut_ptr() as *mut fmi2Byte, size) };
+                for _ in 0..(b.u8() % 4) {
+                    if buf.is_empty() {
+                        break;
+                    }
+                    let at = b.u32() as usize % buf.len();
+                    match b.u8() % 4 {
+                        0 => buf[at] ^= 1 << (b.u8() % 8),
+                        1 => buf[at] = b.u8(),
+                        2 => buf.truncate(at),
+                        _ => buf.push(b.u8()),
+                    }
+                }
+                if b.u8() & 1 == 1 && buf.len() > 4 {
+                    // Forge: recompute the CRC so the body's own checks are what stands.
+                    let n = buf.len() - 4;
+                    let crc = crc32fast::hash(&buf[..n]);
+                    buf[n..].copy_from_slice(&crc.to_le_bytes());
+                }
+                let mut out: fmi2FMUstate = 1 as fmi2FMUstate; // garbage: must not be read
+                let r = unsafe {
+                    fmi2DeSerializeFMUstate(c, buf.as_ptr() as *const fmi2Byte, buf.len(), &mut out)
+                };
+                if check(r, "deserialize") == fmi2OK {
+                    if check(unsafe { fmi2SetFMUstate(c, out) }, "restore") == fmi2OK {
+                        unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut s.time) };
+                    }
+                    s.states.push(out);
+                }
+            }
+            13 => {
+                let st = match b.u8() % 3 {
+                    0 => unsafe { fmi2Reset(c) },
+                    1 => unsafe { fmi2Terminate(c) },
+                    _ => {
+                        let mut v = 0.0;
+                        let mut i = 0;
+                        unsafe {
+                            check(fmi2GetRealStatus(c, b.u8() as u32 % 5, &mut v), "status");
+                            check(fmi2GetBooleanStatus(c, b.u8() as u32 % 5, &mut i), "status");
+                            fmi2CancelStep(c)
+                        }
+                    }
+                };
+                if check(st, "reset/terminate") == fmi2OK {
+                    s.time = 0.0;
+                }
+            }
+            14 => {
+                let r = [vr(&mut b)];
+                let o = [b.u8() as i32 % 4 - 1];
+                let v = [b.f64()];
+                let mut out = [0.0];
+                unsafe {
+                    check(
+                        fmi2SetRealInputDerivatives(c, r.as_ptr(), 1, o.as_ptr(), v.as_ptr()),
+                        "der",
+                    );
+                    check(
+                        fmi2GetRealOutputDerivatives(
+                            c,
+                            r.as_ptr(),
+                            1,
+                            o.as_ptr(),
+                            out.as_mut_ptr(),
+                        ),
+                        "der",
+                    );
+                }
+            }
+            _ => {
+                let cats = [c"logEvents".as_ptr(), c"logAll".as_ptr(), c"nope".as_ptr()];
+                let n = b.u8() as usize % 4;
+                check(
+                    unsafe { fmi2SetDebugLogging(c, 1, n, cats.as_ptr()) },
+                    "logging",
+                );
+            }
+        }
+    }
+    for s in slots {
+        for mut st in s.states {
+            // SAFETY: states of this live instance, freed once.
+            unsafe { fmi2FreeFMUstate(s.c, &mut st) };
+        }
+        // SAFETY: a live instance, freed once.
+        unsafe { fmi2FreeInstance(s.c) };
+    }
+}

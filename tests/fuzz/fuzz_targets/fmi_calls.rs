@@ -1,0 +1,9 @@
+//! Fuzz target: the input is a sequence of FMI calls with arguments on every model of the
+//! registry, including serialize/corrupt/deserialize of FMU states (tests/common/fmi_script.rs).
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+
+#[path = "../../common/fmi_script.rs"]
+mod fmi_script;
+
+fuzz_target!(|data: &[u8]| fmi_script::run(data));

@@ -1,0 +1,37 @@
+//! Replays the inputs the fuzzer kept (`tests/fuzz/regressions/`, each a crash or hang found by
+//! `scripts/fuzz` and fixed since) and a few thousand pseudo-random call sequences through the
+//! same interpreter as the fuzz target: every call returns a valid status, never fmi2Fatal.
+#[path = "common/fmi_script.rs"]
+mod fmi_script;
+
+#[test]
+fn kept_fuzz_inputs_run_clean() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz/regressions");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).expect("tests/fuzz/regressions") {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "bin") {
+            fmi_script::run(&std::fs::read(&path).unwrap());
+            n += 1;
+        }
+    }
+    assert!(n > 0, "no kept inputs in {}", dir.display());
+}
+
+#[test]
+fn random_call_sequences_run_clean() {
+    // xorshift64*: deterministic, so a failure is reproducible from its index.
+    let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+    for _case in 0..2000 {
+        let len = 16 + (x % 400) as usize;
+        let data: Vec<u8> = (0..len)
+            .map(|_| {
+                x ^= x >> 12;
+                x ^= x << 25;
+                x ^= x >> 27;
+                (x.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 56) as u8
+            })
+            .collect();
+        fmi_script::run(&data);
+    }
+}

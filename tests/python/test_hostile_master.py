@@ -1,0 +1,61 @@
+"""The C hostile master (tests/c/hostile_master.c) against the packaged shared library of every
+FMU: every API function in a lifecycle and an abuse run under valgrind memcheck with zero
+errors, and 1,000 load/instantiate/unload cycles with flat resident memory (issue 6)."""
+import pathlib
+import shutil
+import subprocess
+import zipfile
+
+import pytest
+from fmpy import read_model_description
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMUS = sorted((ROOT / "dist").glob("*.fmu"))
+
+
+@pytest.fixture(scope="module")
+def master(tmp_path_factory):
+    exe = tmp_path_factory.mktemp("hostile") / "hostile_master"
+    subprocess.run(
+        ["gcc", "-O1", "-g", "-Wall", "-Werror", "-o", str(exe),
+         str(ROOT / "tests" / "c" / "hostile_master.c"), "-ldl", "-lm"],
+        check=True,
+    )
+    return exe
+
+
+def unpacked(fmu, tmp_path):
+    md = read_model_description(str(fmu))
+    name = md.coSimulation.modelIdentifier
+    with zipfile.ZipFile(fmu) as z:
+        z.extract(f"binaries/linux64/{name}.so", tmp_path)
+    return tmp_path / "binaries" / "linux64" / f"{name}.so", md.guid
+
+
+@pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("mode", ["lifecycle", "abuse"])
+def test_every_api_function_is_memcheck_clean(master, fmu, mode, tmp_path):
+    assert shutil.which("valgrind"), "valgrind is installed by scripts/setup"
+    lib, guid = unpacked(fmu, tmp_path)
+    r = subprocess.run(
+        ["valgrind", "--tool=memcheck", "--error-exitcode=99", "--leak-check=full",
+         "--errors-for-leak-kinds=definite", "--track-origins=yes",
+         str(master), str(lib), guid, mode],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert f"{mode}: 0 failures" in r.stdout
+    assert "ERROR SUMMARY: 0 errors" in r.stderr or r.stderr.strip() == "", r.stderr[-2000:]
+
+
+@pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
+def test_loading_and_unloading_1000_times_leaks_nothing(master, fmu, tmp_path):
+    lib, guid = unpacked(fmu, tmp_path)
+    r = subprocess.run([str(master), str(lib), guid, "cycles", "1000"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    kb = dict(line.split() for line in r.stdout.splitlines())
+    at10, end = int(kb["rss_kb_after_10pct"]), int(kb["rss_kb_end"])
+    print(f"RSS after 100 cycles {at10} kB, after 1000 {end} kB")
+    # Before the variable tables were static data each cycle leaked ~21 kB (900 cycles: +19 MB).
+    assert end - at10 < 256, (at10, end)
