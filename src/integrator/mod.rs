@@ -106,18 +106,27 @@ pub enum IntegrationError {
 }
 
 /// Most trial steps (accepted, rejected, redone to an event) one [`Integrator::advance`] call
-/// may take, whatever budget the caller asks for. At ~1 us a step (GearStage, callgrind ~4,600
-/// instructions) this bounds one call to a few seconds.
-pub const HARD_STEP_CAP: u64 = 5_000_000;
+/// may take, whatever budget the caller asks for. At ~0.5 us a step (GearStage, callgrind
+/// ~4,600 instructions) this bounds one call to about half a second. Builds for fuzzing
+/// (feature `fuzzing`) use 20,000, so that a fuzzer's time limit flags only work that
+/// escapes the budget.
+#[cfg(not(feature = "fuzzing"))]
+pub const HARD_STEP_CAP: u64 = 1_000_000;
+#[cfg(feature = "fuzzing")]
+pub const HARD_STEP_CAP: u64 = 20_000;
+
+/// Trial steps allowed per fastest time scale of the system in [`step_budget`].
+pub const STEPS_PER_TIME_SCALE: f64 = 400.0;
 
 /// Budget of trial steps for integrating over `span` \[s\] with steps no longer than
 /// `max_step` \[s\] and a fastest time scale `t_fast` \[s\] of the system (its shortest period
-/// or time constant; `INFINITY` if it has none): room for 1000 steps per `t_fast` and 4 per
-/// `max_step`, at least 10,000, at most [`HARD_STEP_CAP`]. The error control of a 5th-order
-/// method needs ~20 to ~300 steps per period from rtol 1e-8 to 1e-14, so a run that uses up
-/// the budget is not converging (step sizes collapsing, chattering).
+/// or time constant; `INFINITY` if it has none): room for [`STEPS_PER_TIME_SCALE`] steps per
+/// `t_fast` and 4 per `max_step`, at least 10,000, at most [`HARD_STEP_CAP`]. The error
+/// control of a 5th-order method needs ~20 to ~300 steps per period from rtol 1e-8 to 1e-14
+/// (GearStage also samples the fastest TE term 32 times a period), so a run that uses up the
+/// budget is not converging (step sizes collapsing, chattering).
 pub fn step_budget(span: f64, max_step: f64, t_fast: f64) -> u64 {
-    let need = 4.0 * span / max_step + 1000.0 * span / t_fast;
+    let need = 4.0 * span / max_step + STEPS_PER_TIME_SCALE * span / t_fast;
     if need.is_finite() {
         (10_000.0 + need).min(HARD_STEP_CAP as f64) as u64
     } else {

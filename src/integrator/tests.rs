@@ -200,7 +200,7 @@ fn a_step_below_the_time_resolution_is_an_error_not_a_hang() {
 #[test]
 fn the_step_budget_grows_with_the_work_and_is_capped() {
     assert_eq!(step_budget(1e-3, 1e-4, f64::INFINITY), 10_040);
-    assert_eq!(step_budget(1e-3, 1e-4, 1e-4), 20_040);
+    assert_eq!(step_budget(1e-3, 1e-4, 1e-4), 14_040);
     assert_eq!(step_budget(1e300, 1e-4, 1e-4), HARD_STEP_CAP);
     assert_eq!(step_budget(1.0, 0.0, f64::INFINITY), HARD_STEP_CAP);
     assert!(!resolvable(1e16, 1.0) && resolvable(1.7e9, 1e-5) && !resolvable(0.5, 1e-308));

@@ -75,6 +75,9 @@ impl Bytes<'_> {
 }
 
 fn check(status: fmi2Status, what: &str) -> fmi2Status {
+    if std::env::var_os("GEARFMU_SCRIPT_TRACE").is_some() {
+        eprintln!("{what} -> {status}");
+    }
     assert!(
         status <= fmi2Fatal,
         "{what} returned the invalid status {status}"
@@ -188,7 +191,7 @@ pub fn run(data: &[u8]) {
                         }
                     }
                 };
-                check(st, "set");
+                check(st, &format!("set {refs:?} = {vals:?}"));
             }
             7 => {
                 let n = 1 + b.u8() as usize % 4;
@@ -210,7 +213,9 @@ pub fn run(data: &[u8]) {
             8 | 9 => {
                 let t = if b.u8() < 230 { s.time } else { b.f64() };
                 let h = b.step();
-                let st = check(unsafe { fmi2DoStep(c, t, h, 0) }, "fmi2DoStep");
+                let t0 = std::time::Instant::now();
+                let st = unsafe { fmi2DoStep(c, t, h, 0) };
+                check(st, &format!("fmi2DoStep({t}, {h}) in {:?}", t0.elapsed()));
                 let mut now = 0.0;
                 unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut now) };
                 if st == fmi2OK || st == fmi2Discard {
