@@ -176,6 +176,35 @@ fn check_model<M: Model>() {
             .collect();
         let want: Vec<usize> = v.depends_on.iter().map(|d| index_of[d]).collect();
         assert_eq!(deps, want, "dependencies of {}", v.name);
+        // Initialization mode: the model's declared knowns, each an input or a parameter
+        // (initial="exact"), ascending, without dependenciesKind.
+        let ideps: Vec<usize> = iu["dependencies"]
+            .split_whitespace()
+            .map(|d| d.parse().unwrap())
+            .collect();
+        let iwant: Vec<usize> = M::initial_dependencies(v.vr)
+            .iter()
+            .map(|d| index_of[d])
+            .collect();
+        assert_eq!(ideps, iwant, "initial dependencies of {}", v.name);
+        assert!(
+            ideps.windows(2).all(|w| w[0] < w[1]),
+            "{}: ascending",
+            v.name
+        );
+        assert!(!iu.contains_key("dependenciesKind"));
+        for d in &v.depends_on[..] {
+            assert_eq!(table[*d as usize].causality, Causality::Input, "{}", v.name);
+        }
+        for d in M::initial_dependencies(v.vr) {
+            let c = table[d as usize].causality;
+            assert!(
+                c == Causality::Input || c == Causality::Parameter,
+                "{}: initial dependency {} is a known",
+                v.name,
+                table[d as usize].name
+            );
+        }
     }
     // And the file is exactly what the table generates.
     assert_eq!(

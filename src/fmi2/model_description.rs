@@ -150,12 +150,23 @@ pub fn model_description<M: Model>() -> String {
         s.push_str("/>\n");
     }
     s.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for (i, _) in vars
+    for (i, v) in vars
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
     {
-        let _ = writeln!(s, "      <Unknown index=\"{}\"/>", i + 1);
+        let mut deps: Vec<usize> = M::initial_dependencies(v.vr)
+            .into_iter()
+            .map(index)
+            .collect();
+        deps.sort_unstable();
+        let deps: Vec<String> = deps.iter().map(|d| d.to_string()).collect();
+        let _ = writeln!(
+            s,
+            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+            i + 1,
+            deps.join(" ")
+        );
     }
     s.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     s

@@ -130,8 +130,11 @@ const STIFFNESS_MODELS: &[(i32, &str)] = &[
     (4, "trapezoidal"),
 ];
 
-/// The two torque inputs (the direct feedthrough of the accelerations).
-const TORQUES: &[u32] = &[vr::TAU_A, vr::TAU_B];
+/// Direct feedthrough at a communication point: `phi''_a = (tau_a - rb_a*F)/J_a` and
+/// `phi''_b = (tau_b + rb_b*F)/J_b`, where `F` depends on the states only, so each
+/// acceleration reads its own flange torque; every other output is a function of the states.
+const TAU_A_ONLY: &[u32] = &[vr::TAU_A];
+const TAU_B_ONLY: &[u32] = &[vr::TAU_B];
 const fn k_cos_start(j: u32) -> f64 {
     if j == 1 {
         defaults::K_COS1
@@ -159,8 +162,8 @@ static TABLE: [Variable; vr::COUNT as usize] = {
             output("flange_b.phi", Real, "rad", "wheel angle", &[]),
             output("flange_a.w", Real, "rad/s", "pinion speed", &[]),
             output("flange_b.w", Real, "rad/s", "wheel speed", &[]),
-            output("flange_a.a", Real, "rad/s2", "pinion acceleration", TORQUES),
-            output("flange_b.a", Real, "rad/s2", "wheel acceleration", TORQUES),
+            output("flange_a.a", Real, "rad/s2", "pinion acceleration", TAU_A_ONLY),
+            output("flange_b.a", Real, "rad/s2", "wheel acceleration", TAU_B_ONLY),
             output("mesh.delta", Real, "m", "mesh deflection rb_a*phi_a - rb_b*phi_b", &[]),
             output("mesh.te", Real, "m", "static transmission error e", &[]),
             output("mesh.force", Real, "N", "mesh force on the line of action", &[]),
@@ -731,6 +734,79 @@ fn build_stiffness(values: &[f64]) -> Result<Stiffness, ModelError> {
     }
 }
 
+/// The knowns an output depends on in initialization mode, derived from
+/// [`GearStage::initialize`] and [`GearStage::outputs`] at `t0`:
+/// * the start state: `phi_a = phi_a_start`, `w_a = w_a_start`; `delta = delta_start`, or with
+///   `startInEquilibrium` `delta = x_eq + e(0)` where `x_eq` solves `k(phase0)*g(x) = F_s`
+///   (`F_s` from `J_a, J_b, rb_a, rb_b` and both start torques, `g` from `backlash`) and
+///   `delta' = e'(0)` (TE parameters, mesh phase, pinion speed);
+/// * the mesh phase: `z_a`, `mesh.phase0`, `excitation`, `w_ref` (time-driven), `phi_a_start`;
+/// * the force and the accelerations also read the damping (`mesh.d`, `mesh.d_gap`,
+///   `mesh.noPulling`) and the torques.
+///
+/// `startInEquilibrium` makes the start deflection depend on the start torques. Whether it is
+/// on is only known once the parameters are set, while the declaration is static, so every
+/// output that reads `delta` (wheel angle, deflection, force, accelerations, contact, stored
+/// energy) declares both torques and all the equilibrium's parameters: the conservative set.
+/// The wheel speed does not read the torques (`delta' = e'` is kinematic).
+/// Energies accumulated over time, impacts and solver counters are 0 at `t0`: no dependency.
+mod initial {
+    use super::vr::*;
+    const fn range<const K: usize>(first: u32) -> [u32; K] {
+        let mut a = [0; K];
+        let mut i = 0;
+        while i < K {
+            a[i] = first + i as u32;
+            i += 1;
+        }
+        a
+    }
+    /// Stiffness model and its parameters; `K_COEFFS`: `mesh.k_cos[1..8]`, `mesh.k_sin[1..8]`.
+    pub const STIFFNESS: &[u32] = &[STIFFNESS_MODEL, K_MEAN, CONTACT_RATIO, K_MIN, K_MAX, RAMP];
+    pub const K_COEFFS: [u32; 16] = range::<16>(K_COS);
+    /// Mesh phase: `z_a*theta + phase0`, `theta = phi_a` or `w_ref*t`.
+    pub const PHASE: &[u32] = &[Z_A, EXCITATION, W_REF, PHASE0, PHI_A_START];
+    /// Transmission error: amplitudes, orders, phases (and the phase above).
+    pub const TE_PARAMS: [u32; 24] = range::<24>(TE_AMPLITUDE);
+    /// What the start deflection `delta` reads, besides the phase, stiffness and TE.
+    pub const DEFLECTION: &[u32] = &[
+        TAU_A,
+        TAU_B,
+        J_A,
+        J_B,
+        RB_A,
+        RB_B,
+        BACKLASH,
+        W_A_START,
+        DELTA_START,
+        START_EQ,
+    ];
+    pub const DAMPING: &[u32] = &[D, D_GAP, NO_PULLING];
+}
+
+fn initial_dependencies(v: u32) -> Vec<u32> {
+    use initial::*;
+    use vr::*;
+    let stiffness: Vec<u32> = [STIFFNESS, &K_COEFFS].concat();
+    let deflection: Vec<u32> = [DEFLECTION, PHASE, &stiffness, &TE_PARAMS].concat();
+    let mut d: Vec<u32> = match v {
+        PHI_A => vec![PHI_A_START],
+        W_A => vec![W_A_START],
+        // w_b = (rb_a*w_a - delta')/rb_b, delta' = e' with startInEquilibrium.
+        W_B => [&[RB_A, RB_B, W_A_START, START_EQ][..], PHASE, &TE_PARAMS].concat(),
+        PHI_B | DELTA | CONTACT => deflection,
+        TE => [PHASE, &TE_PARAMS[..]].concat(),
+        K => [PHASE, &stiffness].concat(),
+        E_STORED => deflection,
+        FORCE | A_A | A_B => [&deflection, DAMPING].concat(),
+        E_DISSIPATED | E_INPUT | E_EXCITATION | IMPACTS | STEPS | RHS_EVALS => vec![],
+        _ => unreachable!("vr {v} is not an output"),
+    };
+    d.sort_unstable();
+    d.dedup();
+    d
+}
+
 impl GearStage {
     /// The ODE system with `inputs`: borrowed when they are the ones it holds (every doStep),
     /// a copy only for outputs read after a new input was set.
@@ -963,6 +1039,10 @@ impl Model for GearStage {
             m0.seg,
             m1.seg
         ))
+    }
+
+    fn initial_dependencies(v: u32) -> Vec<u32> {
+        initial_dependencies(v)
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {

@@ -44,7 +44,9 @@ pub struct Variable {
     pub start: Option<f64>,
     pub unit: &'static str,
     pub description: &'static str,
-    /// For outputs: the inputs (value references) it depends on directly.
+    /// For outputs: the inputs (value references) it depends on directly at a communication
+    /// point (`<ModelStructure><Outputs>`). In initialization mode the dependencies can be
+    /// wider: see [`Model::initial_dependencies`].
     pub depends_on: &'static [u32],
     /// For Integer choices: the allowed values and their meaning (written as min/max and
     /// in the description; checked by `fmi2SetInteger`). FMI 2.0 Enumerations would say
@@ -174,6 +176,25 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// `order`-th time derivative of output `vr` (order >= 1), if the model provides it.
     fn output_derivative(&self, vr: u32, order: i32, inputs: &[InputSignal]) -> Option<f64>;
+
+    /// The knowns output `vr` depends on in initialization mode (`<InitialUnknowns>`), by
+    /// value reference, ascending: inputs and parameters (FMI 2.0: the knowns there are the
+    /// inputs and the variables with `initial="exact"`). The default is conservative: the
+    /// output's step-mode input dependencies and every parameter. Models override it with
+    /// what their initialization really reads; `tests/python/test_dependencies.py` checks
+    /// the declaration against numerical perturbation of the FMU.
+    fn initial_dependencies(vr: u32) -> Vec<u32> {
+        let vars = Self::variables();
+        let mut deps: Vec<u32> = vars[vr as usize].depends_on.to_vec();
+        deps.extend(
+            vars.iter()
+                .filter(|v| v.causality == Causality::Parameter)
+                .map(|v| v.vr),
+        );
+        deps.sort_unstable();
+        deps.dedup();
+        deps
+    }
 }
 
 pub mod table;
