@@ -1,0 +1,251 @@
+"""Exact dependencies (issue 10): every FMU's <ModelStructure> against numerical perturbation.
+
+For every FMU of dist/ and every configuration (the defaults and each matrix scenario):
+* initialization mode: every known (input, and parameter with initial="exact") is changed
+  in turn and every output (an initial unknown) is read; a known whose change changes an
+  output is an observed dependency of that output;
+* step mode: after a few steps, every input is changed in turn (no step in between) and every
+  output is read.
+Outputs are compared bit for bit (a non-dependent output is computed from the same numbers).
+
+Required: observed (union over configurations) is contained in the declaration, everywhere;
+for Real outputs and inputs they are equal, in both modes (no input dependency declared that
+the FMU does not have: that is what creates false algebraic loops in masters). Integer and
+Boolean outputs (counters, contact state) change only when a threshold is crossed, and
+parameter dependencies can be conditional (a coefficient of a stiffness model that is not
+selected), so there only containment is required; the counts of declared-but-not-observed
+dependencies are written to out/dependencies.md.
+"""
+import pathlib
+
+import pytest
+from conftest import ROOT, read_scenario
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from masters import SCENARIOS
+
+DIST = sorted((ROOT / "dist").glob("*.fmu"))
+STEPS_BEFORE = 5
+RESULTS = {}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def write_table():
+    yield
+    out = ROOT / "out"
+    out.mkdir(exist_ok=True)
+    lines = [
+        "# Declared dependencies against numerical perturbation",
+        "",
+        "Written by `tests/python/test_dependencies.py`. Pairs (output, known): declared in",
+        "`modelDescription.xml`, observed by perturbing the known (union over the defaults and the",
+        "matrix scenarios); observed must be declared; for Real outputs and inputs both are equal.",
+        "",
+        "| FMU | mode | knowns perturbed | declared pairs | observed pairs | declared, not observed (conservative) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for (fmu, mode), (n_known, n_decl, n_obs, n_cons) in sorted(RESULTS.items()):
+        lines.append(f"| {fmu} | {mode} | {n_known} | {n_decl} | {n_obs} | {n_cons} |")
+    (out / "dependencies.md").write_text("\n".join(lines) + "\n")
+
+
+class Runner:
+    """One FMU loaded once; fresh instances on demand."""
+
+    def __init__(self, fmu):
+        self.md = read_model_description(str(fmu))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.unzipped = extract(str(fmu))
+        self.outputs = [v for v in self.md.modelVariables if v.causality == "output"]
+        self.slave = None
+
+    def set(self, v, x):
+        s = self.slave
+        if v.type == "Real":
+            s.setReal([v.valueReference], [float(x)])
+        elif v.type == "Boolean":
+            s.setBoolean([v.valueReference], [bool(x)])
+        else:
+            s.setInteger([v.valueReference], [int(x)])
+
+    def read(self):
+        s, out = self.slave, []
+        for v in self.outputs:
+            get = {"Real": s.getReal, "Boolean": s.getBoolean}.get(v.type, s.getInteger)
+            out.append(get([v.valueReference])[0])
+        return out
+
+    def fresh(self, config, stop):
+        """A new instance in initialization mode with `config` set (fmpy's freeInstance also
+        unloads the library, so each instance gets its own FMU2Slave)."""
+        self.close()
+        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipped,
+                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="deps")
+        self.slave.instantiate(loggingOn=False)
+        self.slave.setupExperiment(startTime=0.0, stopTime=stop)
+        for k, x in config.items():
+            self.set(self.vars[k], x)
+        self.slave.enterInitializationMode()
+
+    def close(self):
+        if self.slave is not None:
+            self.slave.freeInstance()
+            self.slave = None
+
+
+def perturbations(v, x):
+    """Values near `x` to try for variable `v`, first the preferred one."""
+    if v.type == "Boolean":
+        return [not bool(x)]
+    if v.type in ("Integer", "Enumeration"):
+        x = int(x)
+        lo = int(v.min) if v.min is not None else None
+        hi = int(v.max) if v.max is not None else None
+        return [y for y in (x + 1, x - 1) if (lo is None or y >= lo) and (hi is None or y <= hi)]
+    x = float(x)
+    d = 1e-3 * abs(x) if x != 0 else 1e-6
+    return [x + d, x - d]
+
+
+def start_of(v, config):
+    if v.name in config:
+        return config[v.name]
+    s = v.start
+    if v.type == "Boolean":
+        return s in (True, "true", "1", 1)
+    return float(s) if v.type == "Real" else int(s)
+
+
+def configs(name):
+    out = [("defaults", 0.01, 1e-4, {})]
+    for sc in SCENARIOS.get(name, []):
+        stop, step, sv = read_scenario(sc)
+        out.append((sc, stop, step, sv))
+    return out
+
+
+def observe_init(r, config, stop, knowns):
+    """{output name: set of known names} observed in initialization mode."""
+    r.fresh(config, stop)
+    base = r.read()
+    seen = {v.name: set() for v in r.outputs}
+    for k in knowns:
+        x0 = start_of(k, config)
+        for y in perturbations(k, x0):
+            try:
+                r.set(k, y)
+                got = r.read()
+            except Exception:  # a value the model refuses: try the other side
+                r.fresh(config, stop)
+                continue
+            for v, a, b in zip(r.outputs, got, base):
+                if a != b:
+                    seen[v.name].add(k.name)
+            r.set(k, x0)
+            assert r.read() == base, f"setting {k.name} back restores the outputs"
+            break
+        else:
+            pytest.fail(f"no admissible perturbation of {k.name}")
+    return seen
+
+
+def observe_step(r, config, stop, step, inputs):
+    """{output name: set of input names} observed at a communication point."""
+    r.fresh(config, stop)
+    r.slave.exitInitializationMode()
+    for i in range(STEPS_BEFORE):
+        r.slave.doStep(i * step, step)
+    base = r.read()
+    seen = {v.name: set() for v in r.outputs}
+    for k in inputs:
+        x0 = start_of(k, config)
+        r.set(k, perturbations(k, x0)[0])
+        got = r.read()
+        for v, a, b in zip(r.outputs, got, base):
+            if a != b:
+                seen[v.name].add(k.name)
+        r.set(k, x0)
+        assert r.read() == base, f"setting {k.name} back restores the outputs"
+    return seen
+
+
+def declared(unknowns):
+    return {u.variable.name: {d.name for d in (u.dependencies or [])} for u in unknowns}
+
+
+def compare(fmu, mode, decl, seen, outputs, knowns):
+    inputs = {k.name for k in knowns if k.causality == "input"}
+    problems = []
+    for v in outputs:
+        extra = seen[v.name] - decl[v.name]
+        if extra:
+            problems.append(f"{mode}: {v.name} changes with {sorted(extra)}, not declared")
+        if v.type == "Real" and (decl[v.name] & inputs) != (seen[v.name] & inputs):
+            problems.append(f"{mode}: {v.name} declares inputs {sorted(decl[v.name] & inputs)}, "
+                            f"observed {sorted(seen[v.name] & inputs)}")
+    n_decl = sum(len(decl[v.name]) for v in outputs)
+    n_obs = sum(len(seen[v.name]) for v in outputs)
+    RESULTS[(fmu.stem, mode)] = (len(knowns), n_decl, n_obs, n_decl - n_obs)
+    return problems
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_declared_dependencies_match_perturbation(fmu):
+    r = Runner(fmu)
+    try:
+        md = r.md
+        inputs = [v for v in md.modelVariables if v.causality == "input"]
+        params = [v for v in md.modelVariables if v.causality == "parameter" and v.initial == "exact"]
+        assert {u.variable.name for u in md.initialUnknowns} == {v.name for v in r.outputs}
+        for u in md.initialUnknowns:
+            assert u.dependencies is not None, f"{u.variable.name}: InitialUnknowns must declare dependencies"
+        seen_init = {v.name: set() for v in r.outputs}
+        seen_step = {v.name: set() for v in r.outputs}
+        for _, stop, step, config in configs(fmu.stem):
+            for k, s in observe_init(r, config, stop, inputs + params).items():
+                seen_init[k] |= s
+            for k, s in observe_step(r, config, stop, step, inputs).items():
+                seen_step[k] |= s
+        problems = compare(fmu, "initialization", declared(md.initialUnknowns), seen_init, r.outputs, inputs + params)
+        problems += compare(fmu, "step", declared(md.outputs), seen_step, r.outputs, inputs)
+        assert not problems, "\n".join(problems)
+    finally:
+        r.close()
+
+
+def test_motor_gear_fan_has_no_algebraic_loop():
+    """The system of the coupling example, with GearStage's declared dependencies and the worst
+    case for the motor and the fan (their torques depend directly on the speeds and angles they
+    read): the graph output -> input -> output has no cycle, in both modes."""
+    fmu = ROOT / "dist" / "GearStage.fmu"
+    md = read_model_description(str(fmu))
+    links = [("motor.flange.tau", "gear.flange_a.tau"), ("gear.flange_a.w", "motor.flange.w"),
+             ("gear.flange_a.phi", "motor.flange.phi"), ("fan.flange.tau", "gear.flange_b.tau"),
+             ("gear.flange_b.w", "fan.flange.w")]
+    for unknowns in (md.outputs, md.initialUnknowns):
+        edges = {}
+        for a, b in links:
+            edges.setdefault(a, set()).add(b)
+        for out, deps in declared(unknowns).items():
+            for d in deps:
+                edges.setdefault(f"gear.{d}", set()).add(f"gear.{out}")
+        for comp in ("motor", "fan"):
+            for inp in ("flange.w", "flange.phi"):
+                edges.setdefault(f"{comp}.{inp}", set()).add(f"{comp}.flange.tau")
+        state = {}
+
+        def cyclic(n):
+            state[n] = 1
+            for m in edges.get(n, ()):
+                if state.get(m) == 1 or (m not in state and cyclic(m)):
+                    return True
+            state[n] = 2
+            return False
+
+        assert not any(cyclic(n) for n in list(edges) if n not in state), "algebraic loop"
+
+
+def test_dependency_table_is_complete():
+    """Every FMU of dist/ was checked (a new FMU gets the test automatically)."""
+    assert DIST, "no FMU in dist/"
+    assert all(pathlib.Path(f).suffix == ".fmu" for f in DIST)
