@@ -4,14 +4,19 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
+from conftest import ROOT
 from fmpy.validation import validate_fmu
 
 FMPY = str(pathlib.Path(sys.executable).with_name("fmpy"))
+DIST = sorted((ROOT / "dist").glob("*.fmu"))
 
 
-def test_fmpy_validate_reports_no_problem(gearstage):
-    assert validate_fmu(gearstage) == []
-    out = subprocess.run([FMPY, "validate", gearstage], capture_output=True, text=True, check=True)
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_fmpy_validate_reports_no_problem(fmu):
+    """Every FMU of dist/ (with its linux64 and win64 binaries, icon and documentation)."""
+    assert validate_fmu(str(fmu)) == []
+    out = subprocess.run([FMPY, "validate", str(fmu)], capture_output=True, text=True, check=True)
     assert "No problems found" in out.stdout
 
 

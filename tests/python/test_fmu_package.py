@@ -1,0 +1,198 @@
+"""What is inside every dist/*.fmu (issue 10): linux64 and win64 binaries that export the fmi2*
+functions and nothing else, a win64 DLL that imports system DLLs only, an identifiable and
+reproducible archive, a documentation page that renders, and the icon."""
+import datetime
+import io
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tomllib
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+import pytest
+from conftest import ROOT
+from PIL import Image
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import fmupack  # noqa: E402
+
+DIST = sorted((ROOT / "dist").glob("*.fmu"))
+# The 34 functions of the FMI 2.0 common and Co-Simulation API.
+FMI2 = {
+    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate", "fmi2FreeInstance",
+    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
+    "fmi2Reset", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal",
+    "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate",
+    "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+}
+# DLLs every Windows (7 and later) has; no compiler runtime (libgcc_s, libwinpthread, libstdc++).
+SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "msvcrt.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll",
+               "bcrypt.dll", "bcryptprimitives.dll", "ucrtbase.dll", "user32.dll", "shell32.dll", "ole32.dll"}
+
+
+def members(fmu):
+    with zipfile.ZipFile(fmu) as z:
+        return {i.filename: i for i in z.infolist()}
+
+
+def read(fmu, name):
+    with zipfile.ZipFile(fmu) as z:
+        return z.read(name)
+
+
+def model_name(fmu):
+    return ET.fromstring(read(fmu, "modelDescription.xml")).attrib["modelName"]
+
+
+@pytest.fixture(scope="module")
+def extracted(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmus")
+    out = {}
+    for fmu in DIST:
+        with zipfile.ZipFile(fmu) as z:
+            z.extractall(d / fmu.stem)
+        out[fmu.stem] = d / fmu.stem
+    return out
+
+
+def test_every_model_is_packaged():
+    assert {f.stem for f in DIST} >= set(fmupack.models())
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_fmu_holds_linux64_and_win64(fmu):
+    m = members(fmu)
+    name = model_name(fmu)
+    assert f"binaries/linux64/{name}.so" in m
+    assert f"binaries/win64/{name}.dll" in m, "no win64 binary: install the MinGW-w64 toolchain (scripts/setup)"
+    assert read(fmu, f"binaries/win64/{name}.dll")[:2] == b"MZ"
+    assert read(fmu, f"binaries/linux64/{name}.so")[:4] == b"\x7fELF"
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_shared_libraries_export_fmi2_functions_only(fmu, extracted):
+    name = model_name(fmu)
+    so = extracted[fmu.stem] / "binaries" / "linux64" / f"{name}.so"
+    nm = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
+    so_syms = {line.split()[-1] for line in nm.splitlines() if line.strip()}
+    assert so_syms == FMI2, f"extra: {sorted(so_syms - FMI2)}, missing: {sorted(FMI2 - so_syms)}"
+    dll = extracted[fmu.stem] / "binaries" / "win64" / f"{name}.dll"
+    dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(dll)], capture_output=True, text=True, check=True).stdout
+    table = dump.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
+    dll_syms = set(re.findall(r"^\s*\[\s*\d+\]\s+(\S+)$", table, re.M))
+    assert dll_syms == FMI2, f"extra: {sorted(dll_syms - FMI2)}, missing: {sorted(FMI2 - dll_syms)}"
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_win64_dll_imports_system_dlls_only(fmu, extracted):
+    name = model_name(fmu)
+    dll = extracted[fmu.stem] / "binaries" / "win64" / f"{name}.dll"
+    dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(dll)], capture_output=True, text=True, check=True).stdout
+    imports = {d.lower() for d in re.findall(r"DLL Name: (\S+)", dump)}
+    assert "kernel32.dll" in imports
+    foreign = {d for d in imports if d not in SYSTEM_DLLS and not d.startswith("api-ms-win-")}
+    assert not foreign, f"non-system DLLs imported: {sorted(foreign)}"
+
+
+def test_generation_tool_and_date():
+    version = tomllib.loads((ROOT / "Cargo.toml").read_text())["package"]["version"]
+    epoch = int(subprocess.run(["git", "log", "-1", "--format=%ct"], cwd=ROOT, capture_output=True, text=True, check=True).stdout)
+    when = datetime.datetime.fromtimestamp(epoch, datetime.timezone.utc)
+    for fmu in DIST:
+        root = ET.fromstring(read(fmu, "modelDescription.xml")).attrib
+        assert root["generationTool"] == f"gearfmu {version}"
+        assert root["generationDateAndTime"] == when.strftime("%Y-%m-%dT%H:%M:%SZ"), "commit date (rebuild: scripts/build-fmus)"
+        for info in members(fmu).values():
+            assert info.date_time == when.timetuple()[:6], info.filename
+        # Everything but generationDateAndTime is the committed file.
+        committed = (ROOT / "modelDescription" / f"{fmu.stem}.xml").read_text()
+        assert fmupack.stamp_xml(committed, when) == read(fmu, "modelDescription.xml").decode()
+
+
+def test_two_builds_give_identical_bytes(tmp_path, extracted):
+    """Packaging the same binaries again gives the same archive bytes (fixed order, times,
+    modes, compression). The binaries themselves come from cargo, deterministic for one
+    commit and toolchain."""
+    for n in (1, 2):
+        bins = []
+        for platform, ext in (("linux64", "so"), ("win64", "dll")):
+            libs = {f.stem: extracted[f.stem] / "binaries" / platform / f"{model_name(f)}.{ext}" for f in DIST}
+            # One shared library serves every model: the binaries of all FMUs are the same file.
+            assert len({p.read_bytes() for p in libs.values()}) == 1
+            bins.append((platform, str(next(iter(libs.values())))))
+        fmupack.build(tmp_path / f"dist{n}", bins)
+    for fmu in DIST:
+        a = (tmp_path / "dist1" / fmu.name).read_bytes()
+        assert a == (tmp_path / "dist2" / fmu.name).read_bytes()
+        assert a == fmu.read_bytes(), f"{fmu.name} differs from a rebuild of the same commit"
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_icon(fmu):
+    img = Image.open(io.BytesIO(read(fmu, "model.png")))
+    assert img.format == "PNG" and img.size == (128, 128)
+    alpha = np.asarray(img.convert("RGBA"))[:, :, 3]
+    assert 0.2 < (alpha > 0).mean() < 0.9, "a drawn shape on a transparent background"
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_documentation_page_is_strict_xhtml_with_every_variable(fmu):
+    page = read(fmu, "documentation/index.html").decode("utf-8")
+    assert page.startswith("<!DOCTYPE html>")
+    root = ET.fromstring(page.split("\n", 1)[1])  # strict XML parse: every tag closed, entities valid
+    ns = {"h": "http://www.w3.org/1999/xhtml"}
+    text = "".join(root.itertext())
+    md = ET.fromstring(read(fmu, "modelDescription.xml"))
+    assert md.attrib["description"] in text
+    for sv in md.find("ModelVariables"):
+        name = re.sub(r"\[\d+\]$", "", sv.attrib["name"])
+        assert name in text, f"variable {name} in the page"
+    table = [t for t in root.iter("{http://www.w3.org/1999/xhtml}table") if "causality" in "".join(t.itertext())]
+    assert table, "the variable table"
+    assert len(table[0].findall(".//h:tr", ns)) == len(fmupack.grouped(list(fmupack.read_model(ROOT / "modelDescription" / f"{fmu.stem}.xml")[1]))) + 1
+    for word in ("Sign conventions", "Equations"):
+        assert word in text
+    for img in root.iter("{http://www.w3.org/1999/xhtml}img"):
+        assert f"documentation/{img.attrib['src']}" in members(fmu), img.attrib["src"]
+    if fmu.stem == "GearStage":
+        assert any(True for _ in root.iter("{http://www.w3.org/1999/xhtml}img")), "GearStage shows the example plot"
+
+
+def chromium():
+    for c in ("chromium-headless-shell", "chromium", "chromium-browser", "google-chrome"):
+        if shutil.which(c):
+            return shutil.which(c)
+    return None
+
+
+@pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
+def test_documentation_page_renders_in_headless_chromium(fmu, extracted, tmp_path):
+    exe = chromium()
+    if exe is None:
+        pytest.fail("no headless Chromium: run scripts/setup (chromium-headless-shell)")
+    page = extracted[fmu.stem] / "documentation" / "index.html"
+    shot = tmp_path / "shot.png"
+    subprocess.run([exe, "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--window-size=1100,3000",
+                    f"--screenshot={shot}", page.as_uri()], capture_output=True, check=True, timeout=120)
+    px = np.asarray(Image.open(shot).convert("RGB")).astype(int)
+    dark = (px.sum(axis=2) < 200).mean()
+    assert 0.005 < dark < 0.3, f"text on a light page ({dark:.3f} dark)"
+    figure = fmupack.figure(fmu.stem)
+    if figure is not None:
+        # The picture is drawn: matplotlib's first line colour (#1f77b4) is on the page.
+        blue = (np.abs(px - np.array([31, 119, 180])).sum(axis=2) < 30).sum()
+        assert blue > 200, "the figure is rendered"
+
+
+def test_readme_sections_are_generated_from_the_same_text_and_table():
+    assert fmupack.readme(check=True) == []
+    text = (ROOT / "README.md").read_text()
+    for name in fmupack.models():
+        assert fmupack.section_md(name, f"modelDescription/{name}.png") in text
