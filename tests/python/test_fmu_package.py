@@ -3,6 +3,7 @@ functions and nothing else, a win64 DLL that imports system DLLs only, an identi
 reproducible archive, a documentation page that renders, and the icon."""
 import datetime
 import io
+import os
 import pathlib
 import re
 import shutil
@@ -95,6 +96,7 @@ def test_win64_dll_imports_system_dlls_only(fmu, extracted):
     name = model_name(fmu)
     dll = extracted[fmu.stem] / "binaries" / "win64" / f"{name}.dll"
     dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(dll)], capture_output=True, text=True, check=True).stdout
+    assert re.search(r"^Time/Date\s+Thu Jan  1 00:00:00 1970$", dump, re.M), "no link time in the PE header (reproducible)"
     imports = {d.lower() for d in re.findall(r"DLL Name: (\S+)", dump)}
     assert "kernel32.dll" in imports
     foreign = {d for d in imports if d not in SYSTEM_DLLS and not d.startswith("api-ms-win-")}
@@ -109,8 +111,9 @@ def test_generation_tool_and_date():
         root = ET.fromstring(read(fmu, "modelDescription.xml")).attrib
         assert root["generationTool"] == f"gearfmu {version}"
         assert root["generationDateAndTime"] == when.strftime("%Y-%m-%dT%H:%M:%SZ"), "commit date (rebuild: scripts/build-fmus)"
+        dos = when.timetuple()[:5] + (when.second // 2 * 2,)  # zip times have 2 s resolution
         for info in members(fmu).values():
-            assert info.date_time == when.timetuple()[:6], info.filename
+            assert info.date_time == dos, info.filename
         # Everything but generationDateAndTime is the committed file.
         committed = (ROOT / "modelDescription" / f"{fmu.stem}.xml").read_text()
         assert fmupack.stamp_xml(committed, when) == read(fmu, "modelDescription.xml").decode()
@@ -196,3 +199,14 @@ def test_readme_sections_are_generated_from_the_same_text_and_table():
     text = (ROOT / "README.md").read_text()
     for name in fmupack.models():
         assert fmupack.section_md(name, f"modelDescription/{name}.png") in text
+
+
+def test_clean_rebuild_gives_identical_fmus(tmp_path):
+    """Two builds of the same commit: the gearfmu crate is compiled again from scratch (linux64
+    and win64) and packaged into another folder; every FMU is byte-identical to dist/."""
+    for target in ([], ["--target", "x86_64-pc-windows-gnu"]):
+        subprocess.run(["cargo", "clean", "--quiet", "--release", "-p", "gearfmu", *target], cwd=ROOT, check=True)
+    env = dict(os.environ, GEARFMU_DIST=str(tmp_path))
+    subprocess.run(["bash", "scripts/build-fmus"], cwd=ROOT, env=env, check=True, capture_output=True)
+    for fmu in DIST:
+        assert (tmp_path / fmu.name).read_bytes() == fmu.read_bytes(), f"{fmu.name} differs after a clean rebuild"
