@@ -193,7 +193,7 @@ fn check_model<M: Model>() {
             v.name
         );
         assert!(!iu.contains_key("dependenciesKind"));
-        for d in &v.depends_on[..] {
+        for d in v.depends_on {
             assert_eq!(table[*d as usize].causality, Causality::Input, "{}", v.name);
         }
         for d in M::initial_dependencies(v.vr) {
