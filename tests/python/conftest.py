@@ -59,3 +59,12 @@ def read_scenario(name):
     ints = {"excitation", "mesh.stiffnessModel", "z_a", "z_b"}
     sv = {k: (bool(v) if k in bools else int(v) if k in ints else v) for k, v in vals.items()}
     return stop, step, sv
+
+
+def write_report(name, title, intro, header, rows):
+    """out/<name>: a markdown page with a title, intro lines and a table (header, rows)."""
+    out = ROOT / "out"
+    out.mkdir(exist_ok=True)
+    table = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    table += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    (out / name).write_text("\n".join([f"# {title}", "", *intro, "", *table]) + "\n")

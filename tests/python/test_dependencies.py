@@ -19,7 +19,7 @@ dependencies are written to out/dependencies.md.
 import pathlib
 
 import pytest
-from conftest import ROOT, read_scenario
+from conftest import ROOT, read_scenario, write_report
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from masters import SCENARIOS
@@ -32,21 +32,13 @@ RESULTS = {}
 @pytest.fixture(scope="module", autouse=True)
 def write_table():
     yield
-    out = ROOT / "out"
-    out.mkdir(exist_ok=True)
-    lines = [
-        "# Declared dependencies against numerical perturbation",
-        "",
-        "Written by `tests/python/test_dependencies.py`. Pairs (output, known): declared in",
-        "`modelDescription.xml`, observed by perturbing the known (union over the defaults and the",
-        "matrix scenarios); observed must be declared; for Real outputs and inputs both are equal.",
-        "",
-        "| FMU | mode | knowns perturbed | declared pairs | observed pairs | declared, not observed (conservative) |",
-        "|---|---|---|---|---|---|",
-    ]
-    for (fmu, mode), (n_known, n_decl, n_obs, n_cons) in sorted(RESULTS.items()):
-        lines.append(f"| {fmu} | {mode} | {n_known} | {n_decl} | {n_obs} | {n_cons} |")
-    (out / "dependencies.md").write_text("\n".join(lines) + "\n")
+    write_report(
+        "dependencies.md", "Declared dependencies against numerical perturbation",
+        ["Written by `tests/python/test_dependencies.py`. Pairs (output, known): declared in",
+         "`modelDescription.xml`, observed by perturbing the known (union over the defaults and the",
+         "matrix scenarios); observed must be declared; for Real outputs and inputs both are equal."],
+        ["FMU", "mode", "knowns perturbed", "declared pairs", "observed pairs", "declared, not observed (conservative)"],
+        [(fmu, mode, *counts) for (fmu, mode), counts in sorted(RESULTS.items())])
 
 
 class Runner:

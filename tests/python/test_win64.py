@@ -29,7 +29,7 @@ import zipfile
 
 import numpy as np
 import pytest
-from conftest import ROOT, read_scenario
+from conftest import ROOT, read_scenario, write_report
 from fmpy import read_model_description
 from masters import SCENARIOS, run_fmpy_simulate
 
@@ -52,24 +52,16 @@ def wine_exe():
 @pytest.fixture(scope="module", autouse=True)
 def write_table():
     yield
-    out = ROOT / "out"
-    out.mkdir(exist_ok=True)
-    lines = [
-        "# win64 under Wine against linux64",
-        "",
-        "Written by `tests/python/test_win64.py`: the C master `tests/cmaster/fmu_master.c` built for",
-        "Windows (MinGW-w64) runs `binaries/win64/<Model>.dll` under Wine; built natively it runs",
-        "`binaries/linux64/<Model>.so`; same plan (scenario of the matrix), every Real output at",
-        "every communication point, max |difference| / max |value| over all outputs. Limit:",
-        f"max({WINE_FLOOR:g}, {SENS_FACTOR:g} x the difference a 2-ulp change of the scenario's Real start",
-        "values makes to the linux64 run (the scenario's sensitivity to last-bit differences).",
-        "",
-        "| FMU / scenario | Real outputs | win64 vs linux64 | linux64 2-ulp sensitivity | limit | linux64 C master vs fmpy |",
-        "|---|---|---|---|---|---|",
-    ]
-    for key, (n, err, sens, limit, err_fmpy) in sorted(RESULTS.items()):
-        lines.append(f"| {key} | {n} | {err:.1e} | {sens:.1e} | {limit:.1e} | {err_fmpy:.1e} |")
-    (out / "win64.md").write_text("\n".join(lines) + "\n")
+    write_report(
+        "win64.md", "win64 under Wine against linux64",
+        ["Written by `tests/python/test_win64.py`: the C master `tests/cmaster/fmu_master.c` built for",
+         "Windows (MinGW-w64) runs `binaries/win64/<Model>.dll` under Wine; built natively it runs",
+         "`binaries/linux64/<Model>.so`; same plan (scenario of the matrix), every Real output at",
+         "every communication point, max |difference| / max |value| over all outputs. Limit:",
+         f"max({WINE_FLOOR:g}, {SENS_FACTOR:g} x the difference a 2-ulp change of the scenario's Real start",
+         "values makes to the linux64 run (the scenario's sensitivity to last-bit differences)."],
+        ["FMU / scenario", "Real outputs", "win64 vs linux64", "linux64 2-ulp sensitivity", "limit", "linux64 C master vs fmpy"],
+        [(key, n, f"{err:.1e}", f"{sens:.1e}", f"{limit:.1e}", f"{e2:.1e}") for key, (n, err, sens, limit, e2) in sorted(RESULTS.items())])
 
 
 @pytest.fixture(scope="module")
