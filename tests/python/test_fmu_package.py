@@ -210,3 +210,18 @@ def test_clean_rebuild_gives_identical_fmus(tmp_path):
     subprocess.run(["bash", "scripts/build-fmus"], cwd=ROOT, env=env, check=True, capture_output=True)
     for fmu in DIST:
         assert (tmp_path / fmu.name).read_bytes() == fmu.read_bytes(), f"{fmu.name} differs after a clean rebuild"
+
+
+def test_without_the_windows_linker_the_build_says_so_and_makes_linux64_fmus(tmp_path):
+    env = dict(os.environ, GEARFMU_DIST=str(tmp_path), GEARFMU_MINGW_GCC="no-such-mingw-gcc")
+    r = subprocess.run(["bash", "scripts/build-fmus"], cwd=ROOT, env=env, capture_output=True, text=True, check=True)
+    notes = [line for line in r.stdout.splitlines() if "win64 skipped" in line]
+    assert len(notes) == 1 and "no-such-mingw-gcc not found" in notes[0] and "linux64-only" in notes[0], r.stdout
+    from fmpy.validation import validate_fmu
+
+    for fmu in DIST:
+        built = tmp_path / fmu.name
+        names = set(members(built))
+        assert f"binaries/linux64/{model_name(built)}.so" in names
+        assert not any(n.startswith("binaries/win64/") for n in names)
+        assert validate_fmu(str(built)) == []
