@@ -141,9 +141,12 @@ def models():
 
 
 def model_text(name):
+    """The model's documentation text; without one the page has the table only (and
+    tests/python/test_fmu_package.py fails, naming the missing file)."""
     p = MD_DIR / f"{name}.md"
     if not p.exists():
-        raise SystemExit(f"[build-fmus] {p.relative_to(ROOT)} missing: every FMU needs its documentation text")
+        print(f"[build-fmus] {p.relative_to(ROOT)} missing: {name}'s documentation has its variable table only", file=sys.stderr)
+        return "(No documentation text yet.)"
     return p.read_text(encoding="utf-8").strip()
 
 

@@ -63,8 +63,10 @@ def extracted(tmp_path_factory):
     return out
 
 
-def test_every_model_is_packaged():
+def test_every_model_is_packaged_with_its_documentation_text():
     assert {f.stem for f in DIST} >= set(fmupack.models())
+    for name in fmupack.models():
+        assert (fmupack.MD_DIR / f"{name}.md").exists(), f"write modelDescription/{name}.md (what it models, equations, signs)"
 
 
 @pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
