@@ -227,3 +227,13 @@ def test_without_the_windows_linker_the_build_says_so_and_makes_linux64_fmus(tmp
         assert f"binaries/linux64/{model_name(built)}.so" in names
         assert not any(n.startswith("binaries/win64/") for n in names)
         assert validate_fmu(str(built)) == []
+
+
+def test_gearstage_picture_is_the_example_plot():
+    """modelDescription/GearStage.png (the picture in the FMU's page and the README) is the
+    plot scripts/run-example draws from the current FMU (examples/seed003_rated.py)."""
+    subprocess.run([sys.executable, str(ROOT / "examples" / "seed003_rated.py")], cwd=ROOT, check=True, capture_output=True)
+    fresh = np.asarray(Image.open(ROOT / "out" / "seed003_rated.png").convert("RGB")).astype(int)
+    kept = np.asarray(Image.open(ROOT / "modelDescription" / "GearStage.png").convert("RGB")).astype(int)
+    assert fresh.shape == kept.shape
+    assert np.mean(np.abs(fresh - kept)) < 0.5, "regenerate: scripts/run-example, then copy out/seed003_rated.png"
