@@ -71,6 +71,15 @@ def read_scenario(name):
     return stop, step, sv
 
 
+def write_report(name, title, intro, header, rows):
+    """out/<name>: a markdown page with a title, intro lines and a table (header, rows)."""
+    out = ROOT / "out"
+    out.mkdir(exist_ok=True)
+    table = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    table += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    (out / name).write_text("\n".join([f"# {title}", "", *intro, "", *table]) + "\n")
+
+
 class Harness:
     """One extracted FMU; makes instances whose log messages are collected."""
 
