@@ -9,6 +9,7 @@
 pub mod backlash;
 pub mod harmonics;
 pub mod mesh_force;
+pub mod modal;
 pub mod stiffness;
 pub mod transmission_error;
 
