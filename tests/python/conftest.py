@@ -29,6 +29,15 @@ W_RATED = 1450 * 2 * math.pi / 60
 TAU_RATED = 12e3 / W_RATED  # 12 kW at 1450 rpm on the pinion
 M_RED = 1.0 / (RB_A**2 / J_A + RB_B**2 / J_B)
 
+# A lightly loaded run with rattle (5 % of rated torque, 50 um of TE) for lifecycle checks.
+LOADED = {
+    "w_a_start": W_RATED,
+    "startInEquilibrium": True,
+    "flange_a.tau": TAU_RATED * 0.05,
+    "flange_b.tau": -TAU_RATED * 0.05 * RB_B / RB_A,
+    "te.amplitude[1]": 5e-5,
+}
+
 
 @pytest.fixture(scope="session")
 def gearstage():

@@ -5,7 +5,7 @@ import threading
 
 import numpy as np
 import pytest
-from conftest import RB_A, RB_B, TAU_RATED, W_RATED, Harness
+from conftest import LOADED, RB_A, RB_B, Harness
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
@@ -18,13 +18,6 @@ from fmpy.fmi2 import (
 )
 
 
-LOADED = {
-    "w_a_start": W_RATED,
-    "startInEquilibrium": True,
-    "flange_a.tau": TAU_RATED * 0.05,
-    "flange_b.tau": -TAU_RATED * 0.05 * RB_B / RB_A,
-    "te.amplitude[1]": 5e-5,
-}
 OUT = ["mesh.delta", "mesh.force", "flange_a.w", "flange_b.w", "energy.stored"]
 
 

@@ -10,7 +10,7 @@ import zlib
 
 import numpy as np
 import pytest
-from conftest import RB_A, RB_B, TAU_RATED, W_RATED, Harness
+from conftest import LOADED, Harness
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2LastSuccessfulTime
 
@@ -204,13 +204,6 @@ def test_an_ordinary_dostep_after_random_accepted_parameters_returns(gearstage):
 
 # -- 2. States that cannot lie ----------------------------------------------------------------
 
-LOADED = {
-    "w_a_start": W_RATED,
-    "startInEquilibrium": True,
-    "flange_a.tau": TAU_RATED * 0.05,
-    "flange_b.tau": -TAU_RATED * 0.05 * RB_B / RB_A,
-    "te.amplitude[1]": 5e-5,
-}
 
 
 def _stepped_blob(hx):
