@@ -68,18 +68,24 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: with no categories all are switched; unknown names are an error.
-    pub fn set(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+    /// The names are taken one at a time (their count is the master's, nothing is sized by it).
+    pub fn set(
+        &mut self,
+        on: bool,
+        categories: impl Iterator<Item = String>,
+    ) -> Result<(), String> {
         self.logging_on = on;
-        if categories.is_empty() {
-            self.enabled = [on; 4];
-            return Ok(());
-        }
+        let mut any = false;
         for c in categories {
+            any = true;
             let i = CATEGORIES
                 .iter()
-                .position(|(n, _)| n == c)
+                .position(|(n, _)| *n == c)
                 .ok_or_else(|| format!("unknown log category '{c}'"))?;
             self.enabled[i] = on;
+        }
+        if !any {
+            self.enabled = [on; 4];
         }
         Ok(())
     }
@@ -88,10 +94,10 @@ impl Logger {
         self.logging_on && (self.enabled[cat as usize] || self.enabled[Category::All as usize])
     }
 
-    /// Sends a message. Errors are always sent (a master that switched logging off still
-    /// learns why a call failed); other categories only when enabled.
+    /// Sends a message. Errors and discards are always sent (a master that switched logging
+    /// off still learns why a call failed or stopped early); other categories only when enabled.
     pub fn log(&self, status: fmi2Status, cat: Category, msg: &str) {
-        let forced = cat == Category::Error;
+        let forced = cat == Category::Error || status >= fmi2Discard;
         if !(forced || self.enabled(cat)) {
             return;
         }

@@ -58,7 +58,7 @@ fn oscillator_matches_closed_form() {
     let mut worst: f64 = 0.0;
     for i in 1..=200 {
         let t = i as f64 * 1e-3;
-        it.advance(&sys, t, false).unwrap();
+        it.advance(&sys, t, false, HARD_STEP_CAP).unwrap();
         let (y, _) = it.state_at(t);
         worst = worst.max((y[0] - (w * t).cos()).abs());
     }
@@ -80,7 +80,8 @@ fn free_running_output_does_not_change_internal_steps() {
         );
         let n = (0.1 / dt).round() as usize;
         for i in 1..=n {
-            it.advance(&sys, i as f64 * dt, false).unwrap();
+            it.advance(&sys, i as f64 * dt, false, HARD_STEP_CAP)
+                .unwrap();
         }
         (it.state_at(0.1).0, it.stats.steps)
     };
@@ -106,7 +107,7 @@ fn bounce_times_are_located_to_1e12() {
         atol2(1e-12),
         0.05,
     );
-    it.advance(&sys, 10.0, true).unwrap();
+    it.advance(&sys, 10.0, true, HARD_STEP_CAP).unwrap();
     let n = it.mode;
     let expect = ((10.0 - t1) / (2.0 * t1)).floor() as u32 + 1;
     assert_eq!(n, expect);
@@ -131,7 +132,7 @@ fn rollback_restores_mode_and_state_inside_last_step() {
         atol2(1e-12),
         0.05,
     );
-    it.advance(&sys, 0.3, false).unwrap();
+    it.advance(&sys, 0.3, false, HARD_STEP_CAP).unwrap();
     let t_mid = 0.3;
     let (y, m) = it.state_at(t_mid);
     it.rollback(&sys, t_mid);
@@ -139,6 +140,70 @@ fn rollback_restores_mode_and_state_inside_last_step() {
     assert_eq!(it.y, y);
     assert_eq!(it.mode, m);
     assert!((y[0] - (1.0 - 0.5 * 9.81 * 0.09)).abs() < 1e-9);
+}
+
+#[test]
+fn a_budget_stops_at_the_last_accepted_point_and_the_run_can_go_on() {
+    let sys = Osc(2.0 * std::f64::consts::PI * 50.0);
+    let new = || {
+        Integrator::new(
+            &sys,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            (),
+            atol2(1e-10),
+            atol2(1e-12),
+            1e-5,
+        )
+    };
+    let mut it = new();
+    match it.advance(&sys, 0.01, true, 100) {
+        Err(IntegrationError::BudgetExhausted { t, steps }) => {
+            assert_eq!(steps, 100);
+            assert_eq!(t, it.t);
+            assert!(t > 0.0 && t < 0.01);
+        }
+        other => panic!("expected the budget to run out, got {other:?}"),
+    }
+    // Continuing from there gives the same end state as one unlimited call.
+    it.advance(&sys, 0.01, true, HARD_STEP_CAP).unwrap();
+    let mut once = new();
+    once.advance(&sys, 0.01, true, HARD_STEP_CAP).unwrap();
+    assert!((it.y - once.y).norm() < 1e-9, "{} vs {}", it.y, once.y);
+}
+
+#[test]
+fn a_step_below_the_time_resolution_is_an_error_not_a_hang() {
+    let sys = Osc(1.0);
+    // At t = 1e6 s an ulp is 1.2e-10 s: a max_step of 1e-12 s cannot advance time.
+    let mut it = Integrator::new(
+        &sys,
+        1e6,
+        Vector2::new(1.0, 0.0),
+        (),
+        atol2(1e-10),
+        atol2(1e-12),
+        1e-12,
+    );
+    let r = it.advance(&sys, 1e6 + 1.0, true, HARD_STEP_CAP);
+    assert_eq!(
+        r,
+        Err(IntegrationError::BelowResolution {
+            t: 1e6,
+            h: 1e-12,
+            limit: StepLimit::MaxStep
+        })
+    );
+    assert!(r.unwrap_err().to_string().contains("maxStep"));
+}
+
+#[test]
+fn the_step_budget_grows_with_the_work_and_is_capped() {
+    assert_eq!(step_budget(1e-3, 1e-4, f64::INFINITY), 10_040);
+    assert_eq!(step_budget(1e-3, 1e-4, 1e-4), 14_040);
+    assert_eq!(step_budget(1e300, 1e-4, 1e-4), HARD_STEP_CAP);
+    assert_eq!(step_budget(1.0, 0.0, f64::INFINITY), HARD_STEP_CAP);
+    assert!(!resolvable(1e16, 1.0) && resolvable(1.7e9, 1e-5) && !resolvable(0.5, 1e-308));
 }
 
 /// DOP853: the oscillator against its closed form, at the step ends and on the dense output
@@ -162,7 +227,7 @@ fn dop853_matches_closed_form_with_fewer_steps() {
         for i in 1..=300 {
             // Output times off the step grid: answered from the dense output.
             let t = i as f64 * 0.7e-3;
-            it.advance(&sys, t, false).unwrap();
+            it.advance(&sys, t, false, HARD_STEP_CAP).unwrap();
             let (y, _) = it.state_at(t);
             worst = worst.max((y[0] - (w * t).cos()).abs());
             worst = worst.max((y[1] + w * (w * t).sin()).abs() / w);
@@ -193,7 +258,7 @@ fn dop853_locates_impacts() {
         1.0,
     );
     it.method = Method::Dop853;
-    it.advance(&sys, 2.0, true).unwrap();
+    it.advance(&sys, 2.0, true, HARD_STEP_CAP).unwrap();
     // Elastic bounces from 1 m: first impact at sqrt(2/g), then every 2 sqrt(2/g).
     let t1 = (2.0 / 9.81f64).sqrt();
     let n = ((2.0 - t1) / (2.0 * t1)).floor() as u32 + 1;

@@ -18,8 +18,10 @@
 //! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
-use super::{table, InputSignal, Kind, Model, ModelError, Variable};
-use crate::integrator::{Integrator, Method, System, MAX_INDICATORS};
+use super::{table, InputSignal, Kind, Model, ModelError, StepEnd, Variable};
+use crate::integrator::{
+    step_budget, IntegrationError, Integrator, Method, System, HARD_STEP_CAP, MAX_INDICATORS,
+};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::harmonics::Harmonics;
 use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
@@ -28,9 +30,19 @@ use crate::physics::transmission_error::{TransmissionError, N_TE};
 use crate::physics::{reduced_mass, static_mesh_force};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
 
 /// Indicator samples per period of the fastest transmission-error term.
 const TE_SAMPLES_PER_PERIOD: f64 = 32.0;
+
+/// Shortest time scale \[s\] (period or time constant) a GearStage may have: below it the
+/// parameters describe no gear (a 1e-12 s mesh period is a 1 THz vibration) and the solver
+/// would need more steps than one call may take. Checked at initialization.
+pub const MIN_TIME_SCALE: f64 = 1e-12;
+/// Largest tooth count accepted.
+pub const MAX_TEETH: f64 = 10_000.0;
+/// Largest `|te.order[j]|` accepted (8 mesh harmonics of a 10,000-tooth pinion is 8e4).
+pub const MAX_TE_ORDER: f64 = 1e5;
 
 /// Value references. Row `vr` of [`GearStage::variables`].
 pub mod vr {
@@ -136,8 +148,11 @@ const STIFFNESS_MODELS: &[(i32, &str)] = &[
     (4, "trapezoidal"),
 ];
 
-/// The two torque inputs (the direct feedthrough of the accelerations).
-const TORQUES: &[u32] = &[vr::TAU_A, vr::TAU_B];
+/// Direct feedthrough at a communication point: `phi''_a = (tau_a - rb_a*F)/J_a` and
+/// `phi''_b = (tau_b + rb_b*F)/J_b`, where `F` depends on the states only, so each
+/// acceleration reads its own flange torque; every other output is a function of the states.
+const TAU_A_ONLY: &[u32] = &[vr::TAU_A];
+const TAU_B_ONLY: &[u32] = &[vr::TAU_B];
 const fn k_cos_start(j: u32) -> f64 {
     if j == 1 {
         defaults::K_COS1
@@ -165,8 +180,8 @@ static TABLE: [Variable; vr::COUNT as usize] = {
             output("flange_b.phi", Real, "rad", "wheel angle", &[]),
             output("flange_a.w", Real, "rad/s", "pinion speed", &[]),
             output("flange_b.w", Real, "rad/s", "wheel speed", &[]),
-            output("flange_a.a", Real, "rad/s2", "pinion acceleration", TORQUES),
-            output("flange_b.a", Real, "rad/s2", "wheel acceleration", TORQUES),
+            output("flange_a.a", Real, "rad/s2", "pinion acceleration", TAU_A_ONLY),
+            output("flange_b.a", Real, "rad/s2", "wheel acceleration", TAU_B_ONLY),
             output("mesh.delta", Real, "m", "mesh deflection rb_a*phi_a - rb_b*phi_b", &[]),
             output("mesh.te", Real, "m", "static transmission error e", &[]),
             output("mesh.force", Real, "N", "mesh force on the line of action", &[]),
@@ -534,6 +549,57 @@ impl Mesh {
         m
     }
 
+    /// Whether `m` is a discrete state this mesh can be in at `(t, y)` (for FMU states read
+    /// back): a contact kind that exists for this backlash, a `noPulling` regime only where
+    /// the force law has regimes, a stiffness segment within one of the phase's own.
+    fn mode_is_valid(&self, m: &Mode, t: f64, y: &State) -> bool {
+        let contact_ok = (m.contact == Contact::TwoFlank) == (self.b == 0.0);
+        let regime_ok = self.damping.has_regimes(m.contact) || m.regime == Regime::Full;
+        let phase = self.phase(t, y);
+        let seg_ok = if self.stiffness.is_piecewise() {
+            phase.is_finite() && (m.seg.saturating_sub(self.stiffness.segment_of(phase))).abs() <= 1
+        } else {
+            m.seg == 0
+        };
+        contact_ok && regime_ok && seg_ok
+    }
+
+    /// Fastest time scale of the model at `(t, y)` \[s\] and the parameter that sets it:
+    /// the contact natural period `2*pi*sqrt(m_red/k_max)`, the damping time constants
+    /// `m_red/d` and `m_red/d_gap`, the mesh period `2*pi/(n*z_a*|theta'|)` of a varying
+    /// stiffness with `n` harmonics (piecewise models count as 8) and the period
+    /// `2*pi/(o_max*|theta'|)` of the fastest TE term. Sizes the step budget of a doStep and
+    /// is checked against [`MIN_TIME_SCALE`] at initialization.
+    fn time_scale(&self, t: f64, y: &State) -> (f64, &'static str) {
+        let m_red = 1.0 / self.inv_m;
+        let speed_var = if self.time_driven {
+            "w_ref"
+        } else {
+            "w_a_start"
+        };
+        let th_dot = self.theta(t, y).1.abs();
+        let n_k = match &self.stiffness {
+            Stiffness::Constant { .. } => 0.0,
+            Stiffness::Fourier { n, .. } => *n as f64,
+            Stiffness::Piecewise(_) => 8.0,
+        };
+        let stiffness_var = match &self.stiffness {
+            Stiffness::Piecewise(_) => "mesh.k_max",
+            _ => "mesh.k_mean",
+        };
+        let candidates = [
+            (TAU * (m_red / self.k_ref()).sqrt(), stiffness_var),
+            (m_red / self.damping.d, "mesh.d"),
+            (m_red / self.damping.d_gap, "mesh.d_gap"),
+            (TAU / (n_k * self.z_a * th_dot), speed_var),
+            (TAU / (self.te_max_order * th_dot), speed_var),
+        ];
+        candidates
+            .into_iter()
+            .filter(|c| !c.0.is_nan())
+            .fold((f64::INFINITY, ""), |a, c| if c.0 < a.0 { c } else { a })
+    }
+
     /// Largest stiffness of the model \[N/m\].
     fn k_ref(&self) -> f64 {
         self.stiffness.max()
@@ -669,6 +735,19 @@ fn positive(values: &[f64], v: u32) -> Result<f64, ModelError> {
     }
 }
 
+/// A tooth count: 1 to [`MAX_TEETH`].
+fn teeth(values: &[f64], v: u32) -> Result<f64, ModelError> {
+    let z = param(values, v);
+    if (1.0..=MAX_TEETH).contains(&z) {
+        Ok(z)
+    } else {
+        Err(ModelError::var(
+            name(v),
+            format!("must be between 1 and {MAX_TEETH}, got {z}"),
+        ))
+    }
+}
+
 fn non_negative(values: &[f64], v: u32) -> Result<f64, ModelError> {
     let x = param(values, v);
     if x.is_finite() && x >= 0.0 {
@@ -747,6 +826,79 @@ fn build_stiffness(values: &[f64]) -> Result<Stiffness, ModelError> {
     }
 }
 
+/// The knowns an output depends on in initialization mode, derived from
+/// [`GearStage::initialize`] and [`GearStage::outputs`] at `t0`:
+/// * the start state: `phi_a = phi_a_start`, `w_a = w_a_start`; `delta = delta_start`, or with
+///   `startInEquilibrium` `delta = x_eq + e(0)` where `x_eq` solves `k(phase0)*g(x) = F_s`
+///   (`F_s` from `J_a, J_b, rb_a, rb_b` and both start torques, `g` from `backlash`) and
+///   `delta' = e'(0)` (TE parameters, mesh phase, pinion speed);
+/// * the mesh phase: `z_a`, `mesh.phase0`, `excitation`, `w_ref` (time-driven), `phi_a_start`;
+/// * the force and the accelerations also read the damping (`mesh.d`, `mesh.d_gap`,
+///   `mesh.noPulling`) and the torques.
+///
+/// `startInEquilibrium` makes the start deflection depend on the start torques. Whether it is
+/// on is only known once the parameters are set, while the declaration is static, so every
+/// output that reads `delta` (wheel angle, deflection, force, accelerations, contact, stored
+/// energy) declares both torques and all the equilibrium's parameters: the conservative set.
+/// The wheel speed does not read the torques (`delta' = e'` is kinematic).
+/// Energies accumulated over time, impacts and solver counters are 0 at `t0`: no dependency.
+mod initial {
+    use super::vr::*;
+    const fn range<const K: usize>(first: u32) -> [u32; K] {
+        let mut a = [0; K];
+        let mut i = 0;
+        while i < K {
+            a[i] = first + i as u32;
+            i += 1;
+        }
+        a
+    }
+    /// Stiffness model and its parameters; `K_COEFFS`: `mesh.k_cos[1..8]`, `mesh.k_sin[1..8]`.
+    pub const STIFFNESS: &[u32] = &[STIFFNESS_MODEL, K_MEAN, CONTACT_RATIO, K_MIN, K_MAX, RAMP];
+    pub const K_COEFFS: [u32; 16] = range::<16>(K_COS);
+    /// Mesh phase: `z_a*theta + phase0`, `theta = phi_a` or `w_ref*t`.
+    pub const PHASE: &[u32] = &[Z_A, EXCITATION, W_REF, PHASE0, PHI_A_START];
+    /// Transmission error: amplitudes, orders, phases (and the phase above).
+    pub const TE_PARAMS: [u32; 24] = range::<24>(TE_AMPLITUDE);
+    /// What the start deflection `delta` reads, besides the phase, stiffness and TE.
+    pub const DEFLECTION: &[u32] = &[
+        TAU_A,
+        TAU_B,
+        J_A,
+        J_B,
+        RB_A,
+        RB_B,
+        BACKLASH,
+        W_A_START,
+        DELTA_START,
+        START_EQ,
+    ];
+    pub const DAMPING: &[u32] = &[D, D_GAP, NO_PULLING];
+}
+
+fn initial_dependencies(v: u32) -> Vec<u32> {
+    use initial::*;
+    use vr::*;
+    let stiffness: Vec<u32> = [STIFFNESS, &K_COEFFS].concat();
+    let deflection: Vec<u32> = [DEFLECTION, PHASE, &stiffness, &TE_PARAMS].concat();
+    let mut d: Vec<u32> = match v {
+        PHI_A => vec![PHI_A_START],
+        W_A => vec![W_A_START],
+        // w_b = (rb_a*w_a - delta')/rb_b, delta' = e' with startInEquilibrium.
+        W_B => [&[RB_A, RB_B, W_A_START, START_EQ][..], PHASE, &TE_PARAMS].concat(),
+        PHI_B | DELTA | CONTACT => deflection,
+        TE => [PHASE, &TE_PARAMS[..]].concat(),
+        K => [PHASE, &stiffness].concat(),
+        E_STORED => deflection,
+        FORCE | A_A | A_B => [&deflection, DAMPING].concat(),
+        E_DISSIPATED | E_INPUT | E_EXCITATION | IMPACTS | STEPS | RHS_EVALS => vec![],
+        _ => unreachable!("vr {v} is not an output"),
+    };
+    d.sort_unstable();
+    d.dedup();
+    d
+}
+
 impl GearStage {
     /// The ODE system with `inputs`: borrowed when they are the ones it holds (every doStep),
     /// a copy only for outputs read after a new input was set.
@@ -811,8 +963,8 @@ impl Model for GearStage {
         let j_b = positive(values, vr::J_B)?;
         let rb_a = positive(values, vr::RB_A)?;
         let rb_b = positive(values, vr::RB_B)?;
-        let z_a = positive(values, vr::Z_A)?;
-        positive(values, vr::Z_B)?;
+        let z_a = teeth(values, vr::Z_A)?;
+        teeth(values, vr::Z_B)?;
         let b = 0.5 * non_negative(values, vr::BACKLASH)?;
         let damping = MeshDamping {
             d: non_negative(values, vr::D)?,
@@ -829,9 +981,19 @@ impl Model for GearStage {
         let w_ref = finite(values, vr::W_REF)?;
         let phase0 = finite(values, vr::PHASE0)?;
         let stiffness = build_stiffness(values)?;
+        let orders = array::<N_TE>(values, vr::TE_ORDER)?;
+        if let Some(j) = orders.iter().position(|o| o.abs() > MAX_TE_ORDER) {
+            return Err(ModelError::var(
+                name(vr::TE_ORDER + j as u32),
+                format!(
+                    "|order| must be <= {MAX_TE_ORDER:e} per pinion revolution, got {:e}",
+                    orders[j]
+                ),
+            ));
+        }
         let te = TransmissionError::new(
             &array::<N_TE>(values, vr::TE_AMPLITUDE)?,
-            &array::<N_TE>(values, vr::TE_ORDER)?,
+            &orders,
             &array::<N_TE>(values, vr::TE_PHASE)?,
             z_a,
             phase0,
@@ -847,6 +1009,12 @@ impl Model for GearStage {
             ));
         }
         let max_step = positive(values, vr::MAX_STEP)?;
+        if max_step < MIN_TIME_SCALE {
+            return Err(ModelError::var(
+                "maxStep",
+                format!("{max_step:e} s is below {MIN_TIME_SCALE:e} s, the time resolution of the model (every step must advance time measurably)"),
+            ));
+        }
         for (i, u) in inputs.iter().enumerate() {
             if !u.value.is_finite() {
                 return Err(ModelError::var(
@@ -901,6 +1069,19 @@ impl Model for GearStage {
             y[DELTA] = x_eq + e;
             y[DDELTA] = de * th_dot;
         }
+        let (ts, var) = sys.time_scale(t0, &y);
+        if ts < MIN_TIME_SCALE {
+            return Err(ModelError::var(
+                var,
+                format!("makes the fastest time scale of the model {ts:e} s (mesh natural period, damping time constant m_red/d, mesh or TE period at the start speed), below {MIN_TIME_SCALE:e} s: no solver can follow it"),
+            ));
+        }
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err(ModelError::var(
+                "delta_start",
+                "the start state is not finite (start torques or equilibrium out of range)",
+            ));
+        }
         let mode = sys.consistent_mode(None, t0, &y);
         // Tolerances: angles, speeds and energies relative (rtol) with an absolute floor of
         // rtol*nominal; the mesh deflection and its rate absolute only, rtol*L and rtol*L*w_n,
@@ -925,15 +1106,16 @@ impl Model for GearStage {
         let e_ref = (0.5 * k_ref * l * l).max(0.5 * (j_a + j_b * (rb_a / rb_b).powi(2)) * w0 * w0);
         let nominal = State::from([1.0, w0.abs().max(1.0), l, l * w_n, e_ref, e_ref, e_ref]);
         let rel = State::from([rtol, rtol, 0.0, 0.0, rtol, rtol, rtol]);
-        let method = match param(values, vr::SOLVER_METHOD) {
-            m if m == 1.0 => Method::Dopri5,
-            m if m == 2.0 => Method::Dop853,
-            m => {
-                return Err(ModelError::var(
-                    "solver.method",
-                    format!("must be 1 (DOPRI5) or 2 (DOP853), got {m}"),
-                ))
-            }
+        let m = param(values, vr::SOLVER_METHOD);
+        let method = if m == 1.0 {
+            Method::Dopri5
+        } else if m == 2.0 {
+            Method::Dop853
+        } else {
+            return Err(ModelError::var(
+                "solver.method",
+                format!("must be 1 (DOPRI5) or 2 (DOP853), got {m}"),
+            ));
         };
         let mut integ = Integrator::new(&sys, t0, y, mode, rel, nominal * rtol, max_step);
         integ.method = method;
@@ -948,21 +1130,73 @@ impl Model for GearStage {
         Ok(gs)
     }
 
-    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError> {
+        let target = t + h;
+        let needed = h / self.integ.max_step;
+        if needed > HARD_STEP_CAP as f64 {
+            return Err(ModelError::var(
+                "maxStep",
+                format!("a communication step of {h:e} s needs at least {needed:.3e} internal steps of maxStep = {:e} s, more than the {HARD_STEP_CAP} one fmi2DoStep may take: use shorter communication steps or a larger maxStep", self.integ.max_step),
+            ));
+        }
         let u = [inputs[0], inputs[1]];
         let changed = !InputSignal::all_same(&u, &self.sys.inputs);
         if changed {
             self.sys.inputs = u;
             self.integ.rollback(&self.sys, self.t);
         }
-        let target = t + h;
         self.mode_before = self.integ.state_at(self.t).1;
-        self.integ
-            .advance(&self.sys, target, changed)
-            .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
-        self.t = target;
+        let t_fast = self.sys.time_scale(self.integ.t, &self.integ.y).0;
+        let budget = step_budget(h, self.integ.max_step, t_fast);
+        let end = match self.integ.advance(&self.sys, target, changed, budget) {
+            Ok(()) => {
+                self.t = target;
+                StepEnd::Complete
+            }
+            Err(IntegrationError::BudgetExhausted { t: reached, steps }) => {
+                self.t = reached;
+                StepEnd::Partial {
+                    t: reached,
+                    reason: format!("{steps} internal steps (the budget for a {h:e} s step at the model's fastest time scale {t_fast:.3e} s) only reached t = {reached} s: the steps are collapsing (forces or speeds out of range, or chattering contact)"),
+                }
+            }
+            Err(e) => return Err(ModelError::msg(format!("integration failed: {e}"))),
+        };
         self.out = self.outputs(inputs);
-        Ok(())
+        Ok(end)
+    }
+
+    fn restored(self, fresh: Self, inputs: &[InputSignal]) -> Result<Self, ModelError> {
+        let bad = |what: &str| ModelError::msg(format!("FMU state refused: {what}"));
+        let sys = Mesh {
+            inputs: self.sys.inputs,
+            ..fresh.sys
+        };
+        if !sys.inputs.iter().all(|u| {
+            u.value.is_finite() && u.t_ref.is_finite() && u.der.iter().all(|d| d.is_finite())
+        }) {
+            return Err(bad("solver inputs are not finite"));
+        }
+        let mode_ok = |m: &Mode, t: f64, y: &State| sys.mode_is_valid(m, t, y);
+        let integ = self
+            .integ
+            .restored(&fresh.integ, mode_ok)
+            .map_err(|e| bad(&e))?;
+        if !(self.t.is_finite() && self.t <= integ.t + 1e-9 * (1.0 + integ.t.abs())) {
+            return Err(bad("communication time is not covered by the solver state"));
+        }
+        if !mode_ok(&self.mode_before, self.t, &integ.state_at(self.t).0) {
+            return Err(bad("previous discrete state is not valid"));
+        }
+        let mut gs = GearStage {
+            sys,
+            integ,
+            t: self.t,
+            out: [0.0; N_OUT],
+            mode_before: self.mode_before,
+        };
+        gs.out = gs.outputs(inputs);
+        Ok(gs)
     }
 
     fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
@@ -990,6 +1224,10 @@ impl Model for GearStage {
             m0.seg,
             m1.seg
         ))
+    }
+
+    fn initial_dependencies(v: u32) -> Vec<u32> {
+        initial_dependencies(v)
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {

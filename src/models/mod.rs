@@ -44,7 +44,9 @@ pub struct Variable {
     pub start: Option<f64>,
     pub unit: &'static str,
     pub description: &'static str,
-    /// For outputs: the inputs (value references) it depends on directly.
+    /// For outputs: the inputs (value references) it depends on directly at a communication
+    /// point (`<ModelStructure><Outputs>`). In initialization mode the dependencies can be
+    /// wider: see [`Model::initial_dependencies`].
     pub depends_on: &'static [u32],
     /// For Integer choices: the allowed values and their meaning (written as min/max and
     /// in the description; checked by `fmi2SetInteger`). FMI 2.0 Enumerations would say
@@ -141,6 +143,15 @@ impl std::fmt::Display for ModelError {
     }
 }
 
+/// How far a [`Model::do_step`] got.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepEnd {
+    /// Reached `t + h`.
+    Complete,
+    /// Stopped at local time `t` < `t + h` (state valid there), for the reason given.
+    Partial { t: f64, reason: String },
+}
+
 /// Static information and behaviour of one FMU model.
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Model name and FMI `modelIdentifier`.
@@ -153,6 +164,9 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// Builds the model from the parameter values (`values[vr]`) and the inputs at `t0`,
     /// validating every parameter. `tolerance` is the master's, if it gave one.
+    ///
+    /// Times given to a model are *local*: seconds since the start of the experiment (the FMI
+    /// layer subtracts `startTime`), so start times like 1.7e9 s lose no resolution.
     fn initialize(
         values: &[f64],
         inputs: &[InputSignal],
@@ -160,8 +174,16 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         tolerance: Option<f64>,
     ) -> Result<Self, ModelError>;
 
-    /// Advances from `t` to `t + h` with the given inputs.
-    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError>;
+    /// Advances from `t` to `t + h` with the given inputs. The work is bounded: a model
+    /// that cannot reach `t + h` within its step budget stops at the last time it reached
+    /// ([`StepEnd::Partial`]); what cannot be solved at all is an error.
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError>;
+
+    /// Accepts a model deserialized from an FMU state, given `fresh`, the model that
+    /// `initialize` builds from the same (validated) parameters. Everything derived from the
+    /// parameters is taken from `fresh`; the dynamic state is taken from `self` only after
+    /// every index, count and value of it has been checked. A state that fails is refused.
+    fn restored(self, fresh: Self, inputs: &[InputSignal]) -> Result<Self, ModelError>;
 
     /// Value of output `vr` at the current time.
     fn output(&self, vr: u32, inputs: &[InputSignal]) -> f64;
@@ -174,6 +196,25 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// `order`-th time derivative of output `vr` (order >= 1), if the model provides it.
     fn output_derivative(&self, vr: u32, order: i32, inputs: &[InputSignal]) -> Option<f64>;
+
+    /// The knowns output `vr` depends on in initialization mode (`<InitialUnknowns>`), by
+    /// value reference, ascending: inputs and parameters (FMI 2.0: the knowns there are the
+    /// inputs and the variables with `initial="exact"`). The default is conservative: the
+    /// output's step-mode input dependencies and every parameter. Models override it with
+    /// what their initialization really reads; `tests/python/test_dependencies.py` checks
+    /// the declaration against numerical perturbation of the FMU.
+    fn initial_dependencies(vr: u32) -> Vec<u32> {
+        let vars = Self::variables();
+        let mut deps: Vec<u32> = vars[vr as usize].depends_on.to_vec();
+        deps.extend(
+            vars.iter()
+                .filter(|v| v.causality == Causality::Parameter)
+                .map(|v| v.vr),
+        );
+        deps.sort_unstable();
+        deps.dedup();
+        deps
+    }
 }
 
 pub mod table;

@@ -3,9 +3,19 @@ import math
 import os
 import pathlib
 
+import ctypes
+
 import fmpy
 import numpy as np
 import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 GEARSTAGE = str(ROOT / "dist" / "GearStage.fmu")
@@ -18,6 +28,15 @@ K_MEAN = 5.03e8
 W_RATED = 1450 * 2 * math.pi / 60
 TAU_RATED = 12e3 / W_RATED  # 12 kW at 1450 rpm on the pinion
 M_RED = 1.0 / (RB_A**2 / J_A + RB_B**2 / J_B)
+
+# A lightly loaded run with rattle (5 % of rated torque, 50 um of TE) for lifecycle checks.
+LOADED = {
+    "w_a_start": W_RATED,
+    "startInEquilibrium": True,
+    "flange_a.tau": TAU_RATED * 0.05,
+    "flange_b.tau": -TAU_RATED * 0.05 * RB_B / RB_A,
+    "te.amplitude[1]": 5e-5,
+}
 
 
 @pytest.fixture(scope="session")
@@ -59,3 +78,74 @@ def read_scenario(name):
     ints = {"excitation", "mesh.stiffnessModel", "z_a", "z_b"}
     sv = {k: (bool(v) if k in bools else int(v) if k in ints else v) for k, v in vals.items()}
     return stop, step, sv
+
+
+def write_report(name, title, intro, header, rows):
+    """out/<name>: a markdown page with a title, intro lines and a table (header, rows)."""
+    out = ROOT / "out"
+    out.mkdir(exist_ok=True)
+    table = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    table += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    (out / name).write_text("\n".join([f"# {title}", "", *intro, "", *table]) + "\n")
+
+
+class Harness:
+    """One extracted FMU; makes instances whose log messages are collected."""
+
+    def __init__(self, fmu):
+        self.md = read_model_description(fmu)
+        self.dir = extract(fmu)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self._cb = fmi2CallbackFunctions()
+        self._cb.logger = fmi2CallbackLoggerTYPE(self._log)
+        libc = ctypes.CDLL(None)
+        self._cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(libc.calloc)
+        self._cb.freeMemory = fmi2CallbackFreeMemoryTYPE(libc.free)
+
+    def _log(self, env, name, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+    def slave(self, name="gear", guid=None, logging=False):
+        s = FMU2Slave(
+            guid=guid or self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate(callbacks=self._cb, loggingOn=logging)
+        return s
+
+    def start(self, params=None, name="gear"):
+        s = self.slave(name)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        self.set(s, params or {})
+        s.exitInitializationMode()
+        return s
+
+    def set(self, s, params):
+        for k, v in params.items():
+            if isinstance(v, bool):
+                s.setBoolean([self.vr[k]], [v])
+            elif isinstance(v, int):
+                s.setInteger([self.vr[k]], [v])
+            else:
+                s.setReal([self.vr[k]], [v])
+
+    def run(self, s, t0, n, h, names):
+        out = []
+        t = t0
+        for _ in range(n):
+            s.doStep(t, h)
+            t += h
+            out.append(s.getReal([self.vr[k] for k in names]))
+        return np.array(out), t
+
+    def last_error(self):
+        errs = [m for m in self.messages if m[0] >= 3]
+        return errs[-1][2] if errs else ""
+
+    def last_warning_or_error(self):
+        msgs = [m for m in self.messages if m[0] >= 1]
+        return msgs[-1][2] if msgs else ""
