@@ -1,0 +1,72 @@
+//! `do_step` of GearStage allocates nothing on the heap (issue 11): a counting global
+//! allocator watches the model's `do_step` and output reads through a rattle (events, both
+//! flanks) and a coupled run (inputs change at every step, rollback and restart), with both
+//! Runge–Kutta pairs.
+mod common;
+use common::peer;
+use gearfmu::models::gear_stage::{vr, GearStage};
+use gearfmu::models::Model;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+thread_local! {
+    static ALLOCS: Cell<u64> = const { Cell::new(0) };
+}
+
+struct Counting;
+// SAFETY: forwards to the system allocator; only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        ALLOCS.with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static A: Counting = Counting;
+
+fn allocs() -> u64 {
+    ALLOCS.with(|c| c.get())
+}
+
+#[test]
+fn do_step_does_not_allocate() {
+    let path = format!(
+        "{}/tests/scenarios/light_rattle.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    for method in [1.0, 2.0] {
+        for coupled in [false, true] {
+            let mut c = peer::case(&path);
+            peer::set(&mut c, "solver.method", method);
+            let mut inputs = c.inputs.clone();
+            let mut m = GearStage::initialize(&c.values, &inputs, 0.0, None).unwrap();
+            let before = allocs();
+            let mut sum = 0.0;
+            for i in 0..500 {
+                if coupled {
+                    inputs[0].value = 4.0 - 0.01 * (m.output(vr::W_A, &inputs) - 151.8);
+                }
+                m.do_step(&inputs, i as f64 * c.step, c.step).unwrap();
+                sum += m.output(vr::FORCE, &inputs) + m.output(vr::W_A, &inputs);
+            }
+            let n = allocs() - before;
+            assert!(sum.is_finite());
+            assert!(m.output(vr::IMPACTS, &inputs) > 10.0, "the run has impacts");
+            assert_eq!(
+                n, 0,
+                "method {method}, coupled {coupled}: {n} heap allocations"
+            );
+        }
+    }
+}
