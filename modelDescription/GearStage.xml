@@ -364,7 +364,7 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="solver.method" valueReference="85" description="Runge-Kutta pair of the internal solver: 1 DOPRI5: Dormand-Prince 5(4), for rtol &gt;= 1e-9, 2 DOP853: Dormand-Prince 8(5,3), for rtol &lt; 1e-9" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="85" description="Runge-Kutta pair of the internal solver: 1 DOPRI5: Dormand-Prince 5(4); loose tolerances, short steps with changing inputs, 2 DOP853: Dormand-Prince 8(5,3); rtol &lt;= 1e-9, less energy drift at impacts" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>

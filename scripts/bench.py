@@ -116,14 +116,18 @@ def force_error(traj, ref):
 
 def at_error(points, target):
     """Cost at error `target` by log-log interpolation along the curve ordered by rtol
-    (loose to tight); None when the curve does not reach it."""
+    (loose to tight): (cost, exact). When the curve is already below the target at the
+    loosest rtol, its cost there is an upper bound: (cost, False). None when it never
+    reaches the target."""
     pts = [(e, c) for e, c in points if e > 0 and c > 0]
+    if not pts:
+        return None
+    if pts[0][0] <= target:
+        return pts[0][1], False
     for (e0, c0), (e1, c1) in zip(pts, pts[1:]):
         if e0 >= target >= e1 and e0 > e1:
             w = (math.log(target) - math.log(e0)) / (math.log(e1) - math.log(e0))
-            return math.exp(math.log(c0) + w * (math.log(c1) - math.log(c0)))
-    if pts and pts[0][0] <= target:  # already below the target at the loosest rtol
-        return None
+            return math.exp(math.log(c0) + w * (math.log(c1) - math.log(c0))), True
     return None
 
 
@@ -222,7 +226,8 @@ def main():
         for m in methods:
             r1 = run(m, files, sc, 1e-8, 1)
             r = run(m, files, sc, 1e-8, 3 if stop < 10 else 2)
-            longrows.append((stop, m, min(r1["wall"], r["wall"]), r["steps"], r["rhs"]))
+            ins = instructions(m, files, sc, 1e-8) if stop <= 1.0 else float("nan")
+            longrows.append((stop, m, min(r1["wall"], r["wall"]), r["steps"], r["rhs"], ins))
 
     log("FMI-layer overhead (examples/bench_master.rs)")
     fmu = ROOT / "dist/GearStage.fmu"
@@ -250,19 +255,27 @@ def main():
                 vals = {m: at_error([(p["err"], p[cost]) for p in curves[name][m] if p[cost] == p[cost]], target)
                         for m in methods}
                 peers = {m: v for m, v in vals.items() if m in PEER_METHODS and v}
-                best = min(peers, key=peers.get) if peers else None
+                best = min(peers, key=lambda m: peers[m][0]) if peers else None
                 ours = [vals[m] for m in OURS_METHODS]
 
                 def rat(v):
-                    return v / peers[best] if v and best else float("nan")
+                    if not v or not best:
+                        return "-"
+                    bound = "" if v[1] and peers[best][1] else "~"
+                    return f"{bound}{v[0] / peers[best][0]:.3g}"
 
                 def fmt(v):
-                    return f"{v * scale:.3g}" if v else "-"
-                best_ours = min([v for v in ours if v], default=None)
+                    return f"{'' if v[1] else '<='}{v[0] * scale:.3g}" if v else "not reached"
+                best_ours = min([v for v in ours if v], default=None, key=lambda v: v[0])
                 md.append(f"| {name} | {target:g} | {unit} | {fmt(ours[0])} | {fmt(ours[1])} | "
-                          f"{LABEL[best] if best else '-'} | {fmt(peers.get(best))} | {rat(ours[0]):.3g} | "
-                          f"{rat(ours[1]):.3g} | {rat(best_ours):.3g} |")
+                          f"{LABEL[best] if best else '-'} | {fmt(peers.get(best))} | {rat(ours[0])} | "
+                          f"{rat(ours[1])} | {rat(best_ours)} |")
                 ratio_rows.append((name, target, cost, ours[0], ours[1], best, peers.get(best)))
+    md.append("")
+    md.append("`<=`: the curve is already below the target error at rtol 1e-4, its cost there is an "
+              "upper bound; `~`: a ratio involving such a bound. `not reached`: the curve does not "
+              "get down to the target (for rattle at 1e-9: the reference itself is only good to "
+              "about the difference to gearfmu DOP853 quoted below).")
     md.append("")
     for name, sc in SCENARIOS.items():
         md.append(f"## {name}: {sc['desc']}")
@@ -286,12 +299,15 @@ def main():
     md.append("")
     md.append("## Cost against simulated time: rated load, rtol 1e-8")
     md.append("")
-    md.append("| method | " + " | ".join(f"{s:g} s: wall [ms]" for s in LONG_STOPS) + " | wall per simulated s, 10 s / 0.1 s |")
-    md.append("|---|" + "---|" * (len(LONG_STOPS) + 1))
+    md.append("Per simulated second; instructions (callgrind) for 0.1 and 1 s only, to keep the run short.")
+    md.append("")
+    md.append("| method | " + " | ".join(f"{s:g} s: wall/s [ms]" for s in LONG_STOPS)
+              + " | 0.1 s: instr/s [M] | 1 s: instr/s [M] | steps/s 0.1 s | steps/s 10 s |")
+    md.append("|---|" + "---|" * (len(LONG_STOPS) + 4))
     for m in methods:
-        w = {s: wall for s, mm, wall, _, _ in longrows if mm == m}
-        md.append(f"| {LABEL[m]} | " + " | ".join(f"{w[s] * 1e3:.4g}" for s in LONG_STOPS)
-                  + f" | {(w[10.0] / 10.0) / (w[0.1] / 0.1):.3g} |")
+        w = {s: (wall, st, ins) for s, mm, wall, st, _, ins in longrows if mm == m}
+        md.append(f"| {LABEL[m]} | " + " | ".join(f"{w[s][0] / s * 1e3:.4g}" for s in LONG_STOPS)
+                  + f" | {w[0.1][2] / 0.1 * 1e-6:.4g} | {w[1.0][2] * 1e-6:.4g} | {w[0.1][1] / 0.1:.0f} | {w[10.0][1] / 10:.0f} |")
     md.append("")
     md.append("## FMI layer (examples/bench_master.rs, seed 003 rated, rtol 1e-8, DOPRI5)")
     md.append("")

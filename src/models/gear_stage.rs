@@ -137,8 +137,14 @@ const EXCITATION: &[(i32, &str)] = &[
 ];
 /// `solver.method` choices.
 const SOLVER_METHODS: &[(i32, &str)] = &[
-    (1, "DOPRI5: Dormand-Prince 5(4), for rtol >= 1e-9"),
-    (2, "DOP853: Dormand-Prince 8(5,3), for rtol < 1e-9"),
+    (
+        1,
+        "DOPRI5: Dormand-Prince 5(4); loose tolerances, short steps with changing inputs",
+    ),
+    (
+        2,
+        "DOP853: Dormand-Prince 8(5,3); rtol <= 1e-9, less energy drift at impacts",
+    ),
 ];
 /// `mesh.stiffnessModel` choices.
 const STIFFNESS_MODELS: &[(i32, &str)] = &[

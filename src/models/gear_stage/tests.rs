@@ -49,6 +49,42 @@ fn bad_parameters_are_rejected_by_name() {
     let mut v = defaults();
     v[vr::D as usize] = f64::NAN;
     assert!(GearStage::initialize(&v, &inputs(0.0, 0.0), 0.0, None).is_err());
+    for m in [0.0, 3.0, 1.5] {
+        let mut v = defaults();
+        v[vr::SOLVER_METHOD as usize] = m;
+        let e = GearStage::initialize(&v, &inputs(0.0, 0.0), 0.0, None).unwrap_err();
+        assert_eq!(e.variable.as_deref(), Some("solver.method"));
+    }
+}
+
+/// Both Runge–Kutta pairs give the same rated-load trajectory to their tolerance, and
+/// DOP853 needs fewer steps at a tight one.
+#[test]
+fn dop853_agrees_with_dopri5_and_takes_fewer_steps_at_tight_rtol() {
+    let run = |method: f64| {
+        let mut v = defaults();
+        v[vr::SOLVER_METHOD as usize] = method;
+        v[vr::RTOL as usize] = 1e-11;
+        v[vr::W_A_START as usize] = 151.843_644_923_506_67;
+        v[vr::START_EQ as usize] = 1.0;
+        let u = inputs(79.028_661_397_354_92, -479.816_872_769_654_8);
+        let mut m = GearStage::initialize(&v, &u, 0.0, None).unwrap();
+        let mut f = Vec::new();
+        for i in 0..200 {
+            m.do_step(&u, i as f64 * 1e-4, 1e-4).unwrap();
+            f.push(m.output(vr::FORCE, &u));
+        }
+        (f, m.output(vr::STEPS, &u))
+    };
+    let (f5, s5) = run(1.0);
+    let (f8, s8) = run(2.0);
+    let f_max = f5.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let diff = f5
+        .iter()
+        .zip(&f8)
+        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    assert!(diff < 1e-9 * f_max, "force difference {diff} of {f_max}");
+    assert!(2.0 * s8 < s5, "DOP853 {s8} steps, DOPRI5 {s5}");
 }
 
 #[test]
