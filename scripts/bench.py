@@ -3,7 +3,8 @@ peer (scripts/peer/gear_peer.c: the same equations in C, CVODE Adams and BDF, AR
 RK, rootfinding on the contact and noPulling switching functions, restart at each root).
 
 For every scenario, method and rtol in 1e-4..1e-12: the error of the mesh force against a
-reference (ARKODE Fehlberg 8(7) at rtol 1e-13), the wall time (best of several runs in one
+reference (ARKODE Dormand-Prince 5(4) at rtol 1e-14,
+cross-checked against the same at 1e-13, ARKODE Fehlberg 8(7) and gearfmu DOP853 at 1e-13), the wall time (best of several runs in one
 process) and the instruction count (valgrind --tool=callgrind, only inside the simulation).
 Ratios "gearfmu / best peer" at equal error 1e-6 and 1e-9 come from log-log interpolation of
 the curves. Also: the energy drift of an undamped free rattle per method, cost against
@@ -38,7 +39,10 @@ LABEL = {
 }
 RTOLS = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
 CG_RTOLS = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]
-REF = ("arkode-f78", 1e-13)
+REF = ("arkode-dp5", 1e-14)
+# Cross-checks of the reference: the same solver one decade looser, the other explicit peer
+# and gearfmu DOP853, all at rtol 1e-13.
+REF_CHECKS = [("arkode-dp5", 1e-13), ("arkode-f78", 1e-13), ("dop853", 1e-13)]
 TARGETS = [1e-6, 1e-9]
 W_REF = 151.84364492350667
 RATED = {"w_a_start": W_REF, "startInEquilibrium": 1,
@@ -173,12 +177,13 @@ def main():
         ref_path = WORK / f"{name}.ref.txt"
         ref_run = run(REF[0], files, sc, REF[1], 1, ref_path)
         ref = load_traj(ref_path)
-        check = WORK / f"{name}.check.txt"
-        run("dop853", files, sc, REF[1], 1, check)
-        ref_gap = force_error(load_traj(check), ref)
-        log(f"{name}: reference vs gearfmu DOP853 at {REF[1]:g}: {ref_gap:.2e} of the largest force; "
-            f"{ref_run['impacts']:.0f} impacts")
-        curves[name] = {"ref_gap": ref_gap, "impacts": ref_run["impacts"]}
+        gaps = []
+        for cm, crtol in REF_CHECKS:
+            check = WORK / f"{name}.check.{cm}.txt"
+            run(cm, files, sc, crtol, 1, check)
+            gaps.append(f"{LABEL[cm]} at {crtol:g}: {force_error(load_traj(check), ref):.1e}")
+        log(f"{name}: reference vs " + ", ".join(gaps) + f"; {ref_run['impacts']:.0f} impacts")
+        curves[name] = {"ref_gaps": ", ".join(gaps), "impacts": ref_run["impacts"]}
         for m in methods:
             pts = []
             for rtol in RTOLS:
@@ -274,14 +279,13 @@ def main():
     md.append("")
     md.append("`<=`: the curve is already below the target error at rtol 1e-4, its cost there is an "
               "upper bound; `~`: a ratio involving such a bound. `not reached`: the curve does not "
-              "get down to the target (for rattle at 1e-9: the reference itself is only good to "
-              "about the difference to gearfmu DOP853 quoted below).")
+              "get down to the target.")
     md.append("")
     for name, sc in SCENARIOS.items():
         md.append(f"## {name}: {sc['desc']}")
         md.append("")
-        md.append(f"Reference: {curves[name]['impacts']:.0f} impacts; it differs from gearfmu DOP853 at rtol "
-                  f"{REF[1]:g} by {curves[name]['ref_gap']:.1e} of the largest force.")
+        md.append(f"Reference ({LABEL[REF[0]]} at rtol {REF[1]:g}): {curves[name]['impacts']:.0f} impacts; "
+                  f"its distance (force error) to {curves[name]['ref_gaps']}.")
         md.append("")
         md.append("| method | rtol | error | wall [ms] | instructions [M] | steps | RHS evals | impacts |")
         md.append("|---|---|---|---|---|---|---|---|")
