@@ -369,16 +369,14 @@ static void check(int flag, const char *what) {
   }
 }
 
+/* Adds the steps since the last (re)start: ReInit resets SUNDIALS' counters. */
 static void collect(Solver *s) {
-  long n = 0, l = 0;
-  if (s->method <= CV_BDF_M) {
+  long n = 0;
+  if (s->method <= CV_BDF_M)
     CVodeGetNumSteps(s->mem, &n);
-    s->c.steps += n;
-  } else {
+  else
     ERKStepGetNumSteps(s->mem, &n);
-    s->c.steps += n;
-  }
-  (void)l;
+  s->c.steps += n;
 }
 
 static void setup(Solver *s, double t0, double max_step) {
