@@ -418,6 +418,13 @@ impl<M: Model> FmuInstance for Instance<M> {
         let c = &mut self.core;
         let m = M::initialize(&c.values, &c.inputs, 0.0, c.tolerance)
             .map_err(|e| format!("fmi2ExitInitializationMode: invalid parameter {e}"))?;
+        if let (Some((h, var)), Some(stop)) = (m.step_limit(), c.stop_time) {
+            let horizon = stop - c.start_time;
+            let resolution = 4.0 * f64::EPSILON * horizon;
+            if h <= resolution {
+                return Err(format!("fmi2ExitInitializationMode: invalid parameter {var}: {h:e} s is below the time resolution {resolution:.3e} s of the experiment (4 ulps of the {horizon} s from startTime to stopTime)"));
+            }
+        }
         c.model = Some(m);
         c.time = 0.0;
         c.phase = Phase::StepMode;

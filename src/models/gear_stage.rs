@@ -1180,6 +1180,10 @@ impl Model for GearStage {
         }
     }
 
+    fn step_limit(&self) -> Option<(f64, &'static str)> {
+        Some((self.integ.max_step, "maxStep"))
+    }
+
     fn event_report(&self) -> Option<String> {
         let (m0, m1) = (self.mode_before, self.integ.state_at(self.t).1);
         if m0 == m1 {

@@ -188,6 +188,13 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Value of output `vr` at the current time.
     fn output(&self, vr: u32, inputs: &[InputSignal]) -> f64;
 
+    /// The largest internal step the model allows \[s\] and the variable that sets it, if it
+    /// has one: the FMI layer refuses it at initialization when it is below the time
+    /// resolution of the experiment (4 ulps of the local stop time `stopTime - startTime`).
+    fn step_limit(&self) -> Option<(f64, &'static str)> {
+        None
+    }
+
     /// What happened in the last step worth a `logEvents` message (contact changes, ...),
     /// if anything.
     fn event_report(&self) -> Option<String> {

@@ -89,6 +89,25 @@ def test_values_that_made_dostep_hang_are_refused_at_initialization(gearstage, n
     assert name in msg and "fmi2ExitInitializationMode" in msg, msg
 
 
+def test_maxstep_below_the_resolution_of_the_experiment_is_refused(hx):
+    # At t = 1e6 s an ulp is 1.2e-10 s: steps of 1e-11 s could not advance time there.
+    s = hx.slave(name="horizon")
+    s.setupExperiment(startTime=0.0, stopTime=1e6)
+    s.enterInitializationMode()
+    hx.set(s, {"maxStep": 1e-11})
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()
+    assert "maxStep" in hx.last_error() and "time resolution" in hx.last_error()
+    s.freeInstance()
+    # The same maxStep is fine for a 1 s experiment.
+    s = hx.slave(name="short")
+    s.setupExperiment(startTime=1.7e9, stopTime=1.7e9 + 1.0)
+    s.enterInitializationMode()
+    hx.set(s, {"maxStep": 1e-11})
+    s.exitInitializationMode()
+    s.freeInstance()
+
+
 def _huge_torque_every_step(fmu):
     hx = Harness(fmu)
     s = hx.start({})
