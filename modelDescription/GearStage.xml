@@ -148,7 +148,7 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="w_ref" valueReference="31" description="reference pinion speed of the time-driven excitation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_ref" valueReference="31" description="reference pinion speed of the time-driven excitation (tunable: the excitation angle is integrated, theta&apos; = w_ref, so the mesh phase stays continuous when it changes)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="151.84364492350667"/>
     </ScalarVariable>
     <!-- index 33 -->
@@ -363,6 +363,26 @@
     <ScalarVariable name="te.phase[8]" valueReference="84" description="phase of transmission error 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="mesh.x" valueReference="85" description="relative displacement x = delta - e" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="mesh.xdot" valueReference="86" description="relative speed x&apos; = delta&apos; - e&apos;" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="mesh.te_rate" valueReference="87" description="transmission error rate e&apos;" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="mesh.phase" valueReference="88" description="mesh phase z_a*theta + phase0 (unwrapped)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="ddelta_start" valueReference="89" description="initial mesh deflection rate delta&apos; (unless startInEquilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -384,6 +404,10 @@
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -404,6 +428,10 @@
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -333,6 +333,12 @@ impl<M: Model> Instance<M> {
                             allowed.join(", ")
                         ));
                     }
+                    if v.variability == Variability::Tunable && self.core.phase == Phase::StepMode {
+                        if let Some(m) = self.core.model.as_mut() {
+                            m.set_tunable(r, x)
+                                .map_err(|e| format!("{api}: '{}' = {x} refused: {e}", v.name))?;
+                        }
+                    }
                     self.core.values[r as usize] = x;
                 }
                 Causality::Input => {

@@ -172,6 +172,7 @@ pub fn causality(c: Causality) -> &'static str {
 pub fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
         Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     }

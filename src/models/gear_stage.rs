@@ -96,7 +96,12 @@ pub mod vr {
     pub const TE_AMPLITUDE: u32 = 61;
     pub const TE_ORDER: u32 = 69;
     pub const TE_PHASE: u32 = 77;
-    pub const COUNT: u32 = 85;
+    pub const X: u32 = 85;
+    pub const X_DOT: u32 = 86;
+    pub const TE_RATE: u32 = 87;
+    pub const PHASE: u32 = 88;
+    pub const DDELTA_START: u32 = 89;
+    pub const COUNT: u32 = 90;
 }
 
 const N: usize = 7;
@@ -161,7 +166,7 @@ const fn te_amplitude_start(j: u32) -> f64 {
 
 /// The variable table, static data (row `i` has value reference `i`, see [`vr`]).
 static TABLE: [Variable; vr::COUNT as usize] = {
-    use table::{choice, input, output, parameter};
+    use table::{choice, input, output, parameter, tunable};
     use Kind::*;
     table::join(&[
         &[
@@ -220,12 +225,12 @@ static TABLE: [Variable; vr::COUNT as usize] = {
                 "contact force never pulls the teeth together (Modelica ElastoBacklash)",
             ),
             choice("excitation", 1, EXCITATION, "mesh excitation"),
-            parameter(
+            tunable(
                 "w_ref",
                 Real,
                 defaults::W_REF,
                 "rad/s",
-                "reference pinion speed of the time-driven excitation",
+                "reference pinion speed of the time-driven excitation (tunable: the excitation angle is integrated, theta' = w_ref, so the mesh phase stays continuous when it changes)",
             ),
             parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0"),
             choice("mesh.stiffnessModel", 2, STIFFNESS_MODELS, "mesh stiffness model"),
@@ -312,6 +317,27 @@ static TABLE: [Variable; vr::COUNT as usize] = {
             |j| (Real, 0.0, "rad"),
             "phase of transmission error"
         ),
+        // Analysis outputs and the initial relative speed (issue 9), appended so that the
+        // value references above stay as they were.
+        &[
+            output("mesh.x", Real, "m", "relative displacement x = delta - e", &[]),
+            output("mesh.xdot", Real, "m/s", "relative speed x' = delta' - e'", &[]),
+            output("mesh.te_rate", Real, "m/s", "transmission error rate e'", &[]),
+            output(
+                "mesh.phase",
+                Real,
+                "rad",
+                "mesh phase z_a*theta + phase0 (unwrapped)",
+                &[],
+            ),
+            parameter(
+                "ddelta_start",
+                Real,
+                0.0,
+                "m/s",
+                "initial mesh deflection rate delta' (unless startInEquilibrium)",
+            ),
+        ],
     ])
 };
 
@@ -338,6 +364,10 @@ pub struct Mesh {
     damping: MeshDamping,
     time_driven: bool,
     w_ref: f64,
+    /// Phase accumulator of the time-driven excitation: `theta = theta_off + w_ref*(t - t_off)`
+    /// (both 0 until `w_ref` is tuned, so `theta = w_ref*t` bit for bit).
+    theta_off: f64,
+    t_off: f64,
     phase0: f64,
     stiffness: Stiffness,
     te: TransmissionError,
@@ -390,7 +420,7 @@ impl Mesh {
     #[inline]
     fn theta(&self, t: f64, y: &State) -> (f64, f64) {
         if self.time_driven {
-            (self.w_ref * t, self.w_ref)
+            (self.theta_off + self.w_ref * (t - self.t_off), self.w_ref)
         } else {
             (y[PHI], y[W])
         }
@@ -909,6 +939,7 @@ impl Model for GearStage {
         let phi0 = finite(values, vr::PHI_A_START)?;
         let w0 = finite(values, vr::W_A_START)?;
         let delta_start = finite(values, vr::DELTA_START)?;
+        let ddelta_start = finite(values, vr::DDELTA_START)?;
         let rtol = positive(values, vr::RTOL)?;
         if !(1e-14..=0.1).contains(&rtol) {
             return Err(ModelError::var(
@@ -943,6 +974,8 @@ impl Model for GearStage {
             damping,
             time_driven: exc == 2.0,
             w_ref,
+            theta_off: 0.0,
+            t_off: 0.0,
             phase0,
             stiffness,
             te,
@@ -954,7 +987,7 @@ impl Model for GearStage {
             te_max_order,
             inputs: [inputs[0], inputs[1]],
         };
-        let mut y = State::from([phi0, w0, delta_start, 0.0, 0.0, 0.0, 0.0]);
+        let mut y = State::from([phi0, w0, delta_start, ddelta_start, 0.0, 0.0, 0.0]);
         if param(values, vr::START_EQ) != 0.0 {
             // Equilibrium in the frame that the start torques accelerate as a whole:
             // delta'' = 0  <=>  k(phase0)*g(x) = F_s.
@@ -1066,8 +1099,13 @@ impl Model for GearStage {
         let bad = |what: &str| ModelError::msg(format!("FMU state refused: {what}"));
         let sys = Mesh {
             inputs: self.sys.inputs,
+            theta_off: self.sys.theta_off,
+            t_off: self.sys.t_off,
             ..fresh.sys
         };
+        if !(sys.theta_off.is_finite() && sys.t_off.is_finite()) {
+            return Err(bad("excitation phase accumulator is not finite"));
+        }
         if !sys.inputs.iter().all(|u| {
             u.value.is_finite() && u.t_ref.is_finite() && u.der.iter().all(|d| d.is_finite())
         }) {
@@ -1096,12 +1134,52 @@ impl Model for GearStage {
     }
 
     fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
+        if v >= vr::X {
+            let (y, _) = self.integ.state_at(self.t);
+            let kin = self.system_with(inputs).kin(self.t, &y);
+            return match v {
+                vr::X => kin.x,
+                vr::X_DOT => kin.x_dot,
+                vr::TE_RATE => kin.e_dot,
+                _ => kin.phase,
+            };
+        }
         let i = (v - vr::PHI_A) as usize;
         if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
             self.out[i]
         } else {
             self.outputs(inputs)[i]
         }
+    }
+
+    /// `w_ref` (the only tunable parameter): from the current time on the excitation angle
+    /// advances at the new speed, `theta(t) = theta(t_c) + w_ref*(t - t_c)`, so the mesh phase
+    /// and the transmission error are continuous (their rates jump). The solver restarts at
+    /// `t_c`. Refused if the new speed makes the model faster than [`MIN_TIME_SCALE`].
+    fn set_tunable(&mut self, v: u32, value: f64) -> Result<(), ModelError> {
+        if v != vr::W_REF {
+            return Err(ModelError::var(name(v), "is not tunable"));
+        }
+        if value == self.sys.w_ref {
+            return Ok(());
+        }
+        let t = self.t;
+        let mut sys = self.sys.clone();
+        sys.theta_off = self.sys.theta_off + self.sys.w_ref * (t - self.sys.t_off);
+        sys.t_off = t;
+        sys.w_ref = value;
+        let (y, _) = self.integ.state_at(t);
+        let (ts, var) = sys.time_scale(t, &y);
+        if ts < MIN_TIME_SCALE {
+            return Err(ModelError::var(
+                var,
+                format!("makes the fastest time scale of the model {ts:e} s, below {MIN_TIME_SCALE:e} s"),
+            ));
+        }
+        self.sys = sys;
+        self.integ.rollback(&self.sys, t);
+        self.out = self.outputs(&self.sys.inputs.clone());
+        Ok(())
     }
 
     fn event_report(&self) -> Option<String> {
@@ -1123,7 +1201,9 @@ impl Model for GearStage {
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {
-        if order != 1 || !(vr::PHI_A..=vr::E_EXCITATION).contains(&v) {
+        if order != 1
+            || !((vr::PHI_A..=vr::E_EXCITATION).contains(&v) || v == vr::X || v == vr::PHASE)
+        {
             return None;
         }
         let sys = self.system_with(inputs);
@@ -1153,10 +1233,14 @@ impl Model for GearStage {
             vr::A_A => along(&|e| e.a_a),
             vr::A_B => along(&|e| e.a_b),
             vr::FORCE => along(&|e| e.f),
+            vr::X => v0.x_dot,
+            vr::PHASE => v0.phase_dot,
             _ => return None,
         })
     }
 }
 
+#[cfg(test)]
+mod analysis_tests;
 #[cfg(test)]
 mod tests;

@@ -24,6 +24,8 @@ pub enum Causality {
 pub enum Variability {
     /// Parameter fixed after initialization.
     Fixed,
+    /// Parameter that may also be set in step mode, between steps ([`Model::set_tunable`]).
+    Tunable,
     Discrete,
     Continuous,
 }
@@ -190,6 +192,18 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// if anything.
     fn event_report(&self) -> Option<String> {
         None
+    }
+
+    /// Sets the tunable parameter `vr` (variability [`Variability::Tunable`]) to `value`
+    /// between steps, in step mode. The FMI layer has checked the kind and that `value` is
+    /// finite; the model checks the range and takes effect from the current time on. A
+    /// model without tunable parameters refuses.
+    fn set_tunable(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        let _ = value;
+        Err(ModelError::msg(format!(
+            "value reference {vr} is not a tunable parameter of {}",
+            Self::NAME
+        )))
     }
 
     /// `order`-th time derivative of output `vr` (order >= 1), if the model provides it.

@@ -95,6 +95,19 @@ pub const fn parameter(
     )
 }
 
+/// A tunable parameter: may also be set in step mode ([`super::Model::set_tunable`]).
+pub const fn tunable(
+    name: &'static str,
+    kind: Kind,
+    start: f64,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    let mut v = parameter(name, kind, start, unit, description);
+    v.variability = Variability::Tunable;
+    v
+}
+
 /// An Integer parameter that selects one of `choices` (listed in the description by
 /// [`Variable::full_description`]).
 pub const fn choice(
