@@ -211,3 +211,16 @@ fn gear_stage_xml_matches_the_variable_table() {
         assert!(names.contains(&required), "{required}");
     }
 }
+
+#[test]
+fn every_unit_of_a_variable_is_defined() {
+    use gearfmu::fmi2::model_description::UNITS;
+    for v in GearStage::variables() {
+        assert!(
+            v.unit.is_empty() || UNITS.iter().any(|(u, _)| *u == v.unit),
+            "unit {} of {} has no UnitDefinition",
+            v.unit,
+            v.name
+        );
+    }
+}
