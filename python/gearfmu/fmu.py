@@ -50,9 +50,20 @@ class Slave:
         if not self.fresh:
             self.slave.reset()
         self.fresh = False
-        self.values = {}
+        self.values = dict(values)
+        by_type = {"Real": ([], []), "Integer": ([], []), "Boolean": ([], [])}
         for k, x in values.items():
-            self.set(k, x)
+            v = self.vars[k]
+            t = "Integer" if v.type == "Enumeration" else v.type
+            by_type[t][0].append(v.valueReference)
+            by_type[t][1].append(x)
+        r, i, b = by_type["Real"], by_type["Integer"], by_type["Boolean"]
+        if r[0]:
+            self.slave.setReal(r[0], [float(x) for x in r[1]])
+        if i[0]:
+            self.slave.setInteger(i[0], [int(x) for x in i[1]])
+        if b[0]:
+            self.slave.setBoolean(b[0], [bool(x) for x in b[1]])
         self.slave.setupExperiment(startTime=0.0)
         self.slave.enterInitializationMode()
         self.slave.exitInitializationMode()

@@ -1,0 +1,67 @@
+"""Largest Lyapunov exponent of the seed 003 equation on the FMU, by two nearby trajectories
+(Benettin's method) with renormalisation once per `every` excitation periods.
+
+Method. The time-driven excitation depends on the mesh phase only, and at a Poincaré section
+the phase is a multiple of 2 pi, so the state in the (u, u') plane at a section is the whole
+state of the x-dynamics. At each section: the reference state is saved (fmi2GetFMUstate);
+the instance is reset and started at the section's state displaced by `d0` along the current
+unit direction v (through `delta_start`/`ddelta_start`, local time 0 = phase 0); after
+`every` periods its (u, u') is read; the reference is restored (fmi2SetFMUstate) and advanced
+by the same periods. With `d` the distance of the two in the (u, u') plane, `ln(d/d0)` is
+summed, v = difference/d, and `lambda = sum / (n * every * T_tau)`, per unit of the
+dimensionless time tau = omega_0 t (multiply by omega_0 for 1/s).
+
+Contact changes (non-smooth events) are located by the FMU's solver in both trajectories, so
+the separation grows across them as the saltation matrices make it, provided the trajectories
+stay on the same side of an event between renormalisations, i.e. `d0` small (default 1e-7 of
+the half gap; the solver error, ~1e-10 per period at rtol = 1e-10, is 1e-3 of it).
+Accuracy: the linear case has lambda = -h exactly; the estimate over 300 renormalisations is
+within 1e-3 of it (tests/python/test_analysis.py); the statistical error of a chaotic
+estimate falls as 1/sqrt(n).
+"""
+import math
+
+import numpy as np
+
+from . import nondim
+from .fmu import cached_slave, GEARSTAGE
+from .sweep import Case
+
+
+def largest(case, transient=300, n=300, every=1, d0=1e-7, fmu=GEARSTAGE):
+    """Largest Lyapunov exponent (per unit tau) of `case` after `transient` periods."""
+    slave = cached_slave(fmu)
+    gear = case.gear
+    T = nondim.period(case.nd, gear)
+    T_tau = 2.0 * math.pi / case.nd.omega
+    slave.start(case.start_values())
+    for k in range(1, transient + 1):
+        slave.step_to(k * T)
+    vr = slave.vr(["mesh.x", "mesh.xdot"])
+    sx, sv = 1.0 / gear.b, 1.0 / (gear.b * gear.omega0)
+
+    def read():
+        x, xd = slave.get(vr)
+        return x * sx, xd * sv
+
+    v = np.array([1.0, 1.0]) / math.sqrt(2.0)
+    total = 0.0
+    for _ in range(n):
+        t_ref = slave.t
+        u = np.array(read())
+        saved = slave.save()
+        p = u + d0 * v
+        slave.start(Case(case.nd, gear, p[0], p[1], case.rtol).start_values())
+        for k in range(1, every + 1):
+            slave.step_to(k * T)
+        up = np.array(read())
+        slave.restore(saved)
+        slave.free_state(saved)
+        for k in range(1, every + 1):
+            slave.step_to(t_ref + k * T)
+        ur = np.array(read())
+        diff = up - ur
+        d = math.hypot(diff[0], diff[1])
+        total += math.log(d / d0)
+        v = diff / d
+    return total / (n * every * T_tau)
