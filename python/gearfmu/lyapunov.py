@@ -31,36 +31,42 @@ from .sweep import Case
 def largest(case, transient=300, n=300, every=1, d0=1e-7, fmu=GEARSTAGE):
     """Largest Lyapunov exponent (per unit tau) of `case` after `transient` periods."""
     slave = cached_slave(fmu)
-    gear = case.gear
-    T = nondim.period(case.nd, gear)
-    T_tau = 2.0 * math.pi / case.nd.omega
+    T = nondim.period(case.nd, case.gear)
     slave.start(case.start_values())
     for k in range(1, transient + 1):
         slave.step_to(k * T)
+    return from_section(slave, case, n, every, d0)
+
+
+def from_section(slave, case, n=300, every=1, d0=1e-7):
+    """Largest exponent from the slave's current state, which must be at a Poincaré section
+    of `case`; the slave is left on the reference trajectory, `n*every` periods later."""
+    gear = case.gear
+    T = nondim.period(case.nd, gear)
+    T_tau = 2.0 * math.pi / case.nd.omega
     vr = slave.vr(["mesh.x", "mesh.xdot"])
     sx, sv = 1.0 / gear.b, 1.0 / (gear.b * gear.omega0)
 
     def read():
         x, xd = slave.get(vr)
-        return x * sx, xd * sv
+        return np.array([x * sx, xd * sv])
 
     v = np.array([1.0, 1.0]) / math.sqrt(2.0)
     total = 0.0
     for _ in range(n):
         t_ref = slave.t
-        u = np.array(read())
+        u = read()
         saved = slave.save()
         p = u + d0 * v
         slave.start(Case(case.nd, gear, p[0], p[1], case.rtol).start_values())
         for k in range(1, every + 1):
             slave.step_to(k * T)
-        up = np.array(read())
+        up = read()
         slave.restore(saved)
         slave.free_state(saved)
         for k in range(1, every + 1):
             slave.step_to(t_ref + k * T)
-        ur = np.array(read())
-        diff = up - ur
+        diff = up - read()
         d = math.hypot(diff[0], diff[1])
         total += math.log(d / d0)
         v = diff / d

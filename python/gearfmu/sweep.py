@@ -45,6 +45,9 @@ class Settings:
     samples: int = 64
     per_period: int = 16
     outputs: tuple = ()
+    #: Renormalisations of the Lyapunov estimate after the samples (0: none).
+    lyapunov: int = 0
+    lyapunov_every: int = 1
 
 
 @dataclass
@@ -114,7 +117,15 @@ def run_point(case, settings, param, value, fmu=GEARSTAGE):
     slave.start(c.start_values())
     p, _ = sample(slave, c, settings)
     p.param, p.value = param, float(value)
+    _lyapunov(slave, c, settings, p)
     return p
+
+
+def _lyapunov(slave, case, settings, p):
+    if settings.lyapunov > 0:
+        from .lyapunov import from_section
+
+        p.lyapunov = from_section(slave, case, settings.lyapunov, settings.lyapunov_every)
 
 
 def run_continuation(case, settings, values, fmu=GEARSTAGE):
@@ -130,6 +141,7 @@ def run_continuation(case, settings, values, fmu=GEARSTAGE):
             slave.set("w_ref", nondim.w_ref(c.nd, c.gear))
         p, _ = sample(slave, c, settings)
         p.param, p.value = "omega", float(w)
+        _lyapunov(slave, c, settings, p)
         out.append(p)
     return out
 
@@ -141,6 +153,14 @@ def run_chunk(job):
     if kind == "independent":
         return [run_point(case, settings, param, v, fmu) for v in values]
     return run_continuation(case, settings, values, fmu)
+
+
+def poincare(case, n=2000, transient=300, fmu=GEARSTAGE):
+    """The Poincaré section of one run: `n` points (u, u') once per excitation period."""
+    slave = cached_slave(fmu)
+    slave.start(case.start_values())
+    p, _ = sample(slave, case, Settings(transient=transient, samples=n, per_period=1))
+    return p.u, p.udot
 
 
 def grid(spec):

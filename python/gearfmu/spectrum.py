@@ -1,0 +1,21 @@
+"""Amplitude spectrum of u in the seed 003 form, frequencies per omega_0 (so the natural
+frequency is 1 and the mesh harmonics are k*omega)."""
+import numpy as np
+
+from . import nondim
+from .fmu import cached_slave, GEARSTAGE
+from .sweep import Settings, sample
+
+
+def amplitude(case, periods=256, per_period=32, transient=300, fmu=GEARSTAGE):
+    """(frequencies per omega_0, single-sided amplitudes of u - mean): `periods` whole
+    excitation periods sampled `per_period` times (no window: the record is periodic for a
+    periodic response, so mesh harmonics fall on bins)."""
+    slave = cached_slave(fmu)
+    slave.start(case.start_values())
+    _, (u, _) = sample(slave, case, Settings(transient=transient, samples=periods, per_period=per_period))
+    n = len(u)
+    a = np.abs(np.fft.rfft(u - u.mean())) * 2.0 / n
+    T_tau = 2.0 * np.pi / case.nd.omega
+    f = np.fft.rfftfreq(n, d=T_tau / per_period) * 2.0 * np.pi
+    return f, a
