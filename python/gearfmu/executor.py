@@ -71,7 +71,7 @@ class DaskExecutor:
             self.client.upload_file(_package_zip())
         else:
             self.cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1,
-                                        processes=True, dashboard_address=None)
+                                        processes=True, dashboard_address=":0")
             self.client = Client(self.cluster)
         self._blobs = {}
 

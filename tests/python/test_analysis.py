@@ -89,3 +89,66 @@ def test_w_ref_is_tunable_through_fmi_and_travels_in_the_fmu_state(slave):
     slave.free_state(saved)
     with pytest.raises(Exception):
         slave.set("J_a", 0.5)  # fixed parameters stay refused in step mode
+
+
+@pytest.mark.parametrize("omega,period", [(0.4, 1), (0.6, 1), (0.8, 2), (1.82, 1)])
+def test_poincare_points_match_the_scipy_reference_on_periodic_attractors(slave, omega, period):
+    """Independent scipy integration of eq. 6 (regions with their own RHS, events at |u| = 1)
+    and the FMU from the same start: 6 section points after 130 periods agree to 1e-8.
+    0.4: no contact loss; 0.6 and 1.82: period 1 with one impact a period; 0.8: period 2."""
+    from nondim_reference import sections
+
+    nd = nondim.Dimensionless(omega=omega)
+    ref = sections(nd, 1.044, 0.0, 130, 6)
+    assert np.max(np.abs(ref[period:] - ref[:-period])) < 1e-7  # periodic attractor
+    if period == 2:
+        assert abs(ref[1, 0] - ref[0, 0]) > 0.1  # and truly period 2
+    case = Case(nd, rtol=1e-11, u0=1.044)
+    slave.start(case.start_values())
+    p, _ = sample(slave, case, Settings(transient=130, samples=6, per_period=1))
+    d = max(np.max(np.abs(p.u - ref[:, 0])), np.max(np.abs(p.udot - ref[:, 1])))
+    print(f"omega={omega}: FMU vs scipy {d:.2e}, impacts in 6 periods {p.impacts}")
+    assert d < 1e-8
+    assert (p.impacts > 0) == (omega != 0.4)
+
+
+def test_lyapunov_of_the_linear_case_is_minus_h():
+    from gearfmu.lyapunov import largest
+
+    lam = largest(Case(nondim.Dimensionless(h=0.1, alpha=0.0, f_sr=3.0, f_e=0.1, omega=0.9), rtol=1e-10),
+                  transient=50, n=300)
+    print(f"linear case: lambda = {lam:.6f}, exact -0.1")
+    assert abs(lam + 0.1) < 1e-3
+
+
+def test_seed_003_chaos_above_resonance_and_none_below():
+    """Seed 003, Fig. 2 / Fig. 10: h=0.06, alpha=0.065, f_sr=0.044, f_e=0.1. A strange
+    attractor (positive largest exponent) at omega = 1.092; negative exponents below resonance."""
+    from gearfmu.lyapunov import largest
+
+    lam = {w: largest(Case(nondim.Dimensionless(omega=w), rtol=1e-10), transient=300, n=300)
+           for w in (0.5, 0.7, 0.9, 1.092)}
+    print("seed 003 exponents:", {k: round(v, 4) for k, v in lam.items()})
+    assert lam[1.092] > 0.01
+    assert all(lam[w] < -0.005 for w in (0.5, 0.7, 0.9))
+
+
+def test_a_sweep_on_a_two_worker_local_cluster_equals_the_serial_sweep():
+    from gearfmu.executor import DaskExecutor
+
+    case = Case(nondim.Dimensionless())
+    st = Settings(transient=40, samples=8, per_period=4, lyapunov=5)
+    w = np.linspace(0.5, 1.6, 12)
+    serial = sweep(case, "omega", w, st, chunk=3)
+    ex = DaskExecutor(n_workers=2)
+    try:
+        dask = sweep(case, "omega", w, st, executor=ex, chunk=3)
+        ran_on = ex.client.run(lambda: __import__("os").getpid())
+    finally:
+        ex.close()
+    assert len(ran_on) == 2
+    assert [p.value for p in dask] == [p.value for p in serial]
+    for a, b in zip(serial, dask):
+        assert np.array_equal(a.u, b.u) and np.array_equal(a.udot, b.udot)
+        assert a.stats == b.stats and a.impacts == b.impacts
+        assert a.frac_gap == b.frac_gap and a.lyapunov == b.lyapunov
