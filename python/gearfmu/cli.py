@@ -56,19 +56,26 @@ def cmd_bifurcation(a, out):
     st = Settings(transient=a.transient, samples=a.samples, per_period=1, lyapunov=a.lyapunov)
     ex = executor_of(a)
     t0 = time.time()
-    pts = sweep(case, "omega", grid(a.omega), st, executor=ex, progress=stderr_progress(), chunk=a.chunk)
+    param = a.param
+    values = grid(a.values if a.values else a.omega)
+    pts = sweep(case, param, values, st, executor=ex, progress=stderr_progress(), chunk=a.chunk)
     dt = time.time() - t0
     if ex:
         ex.close()
     with open(out / "bifurcation.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["omega", "u", "udot", "lyapunov"])
+        w.writerow([param, "u", "udot", "lyapunov"])
         for p in pts:
             for u, ud in zip(p.u, p.udot):
                 w.writerow([repr(p.value), repr(float(u)), repr(float(ud)), repr(p.lyapunov)])
-    plots.bifurcation(pts, out / "bifurcation.png", title=f"seed 003 form: {title(case)}")
+    name = "bifurcation" if param == "omega" else f"bifurcation_{param}"
+    if name != "bifurcation":
+        (out / "bifurcation.csv").rename(out / f"{name}.csv")
+    at = "" if param == "omega" else f"omega={case.nd.omega:g}, "
+    plots.bifurcation(pts, out / f"{name}.png", title=f"seed 003 form: {at}{title(case)}", xlabel=param)
     print(f"[analyze] {len(pts)} points in {dt:.1f} s ({len(pts) / dt:.1f} points/s): "
-          f"{out / 'bifurcation.csv'}, {out / 'bifurcation.png'}", file=sys.stderr)
+          f"{out / (name + '.csv')}, {out / (name + '.png')}", file=sys.stderr)
+
 
 
 def cmd_poincare(a, out):
@@ -147,7 +154,9 @@ def main(argv=None):
     ap.add_argument("command", choices=["bifurcation", "poincare", "spectrum", "resonance", "regions"])
     ap.add_argument("--case", default="seed003", choices=sorted(CASES))
     ap.add_argument("--omega", default="0.4:2.0:641", help="grid a:b:n")
-    ap.add_argument("--omega-at", type=float, default=None, help="single omega (poincare, spectrum)")
+    ap.add_argument("--omega-at", type=float, default=None, help="single omega (poincare, spectrum, bifurcation in another parameter)")
+    ap.add_argument("--param", default="omega", help="bifurcation parameter: omega, h, alpha, f_sr, f_e")
+    ap.add_argument("--values", default=None, help="grid a:b:n of --param (default: --omega)")
     ap.add_argument("--vary", default="f_sr:0:0.6:13", help="regions: name:a:b:n")
     for k in ("h", "alpha", "f_sr", "f_e"):
         ap.add_argument(f"--{k}", type=float, default=None)

@@ -91,3 +91,23 @@ def sections(nd, u0, v0, n_transient, n):
     ref.to(n_transient * T)
     pts = [ref.to((n_transient + k) * T).copy() for k in range(1, n + 1)]
     return np.array(pts)
+
+
+def continuation(nd, omegas, u0, v0, n_transient, n_samples, per_period):
+    """Up or down sweep in the order of `omegas`, the state carried from one frequency to the
+    next at a section point: per frequency the sampled max of u after the transient."""
+    from dataclasses import replace
+
+    ref = Reference(replace(nd, omega=omegas[0]), u0, v0, rtol=1e-10, atol=1e-12)
+    out = []
+    for i, w in enumerate(omegas):
+        if i:
+            ref.set_omega(w)
+        T = 2.0 * math.pi / w
+        ref.to(n_transient * T)
+        h = T / per_period
+        t0 = ref.tau
+        us = [ref.to(t0 + k * h)[0] for k in range(1, n_samples * per_period + 1)]
+        out.append(max(us))
+        ref.tau = 0.0  # a section point: restart the phase
+    return np.array(out)

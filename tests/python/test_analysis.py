@@ -152,3 +152,44 @@ def test_a_sweep_on_a_two_worker_local_cluster_equals_the_serial_sweep():
         assert np.array_equal(a.u, b.u) and np.array_equal(a.udot, b.udot)
         assert a.stats == b.stats and a.impacts == b.impacts
         assert a.frac_gap == b.frac_gap and a.lyapunov == b.lyapunov
+
+
+def test_seed_003_more_damping_stiffness_modulation_or_load_remove_the_chaos():
+    """Seed 003, Figs. 3, 5, 6 and its conclusions, at omega = 1.092: raising h, alpha or f_sr
+    makes the largest exponent negative; raising f_e (Fig. 4) keeps it positive."""
+    from gearfmu.lyapunov import largest
+
+    base = nondim.Dimensionless(omega=1.092)
+    lam = {k: largest(Case(base.replace(**{k: v}), rtol=1e-10), transient=300, n=200)
+           for k, v in (("h", 0.12), ("alpha", 0.2), ("f_sr", 0.2), ("f_e", 0.2))}
+    print("omega=1.092 exponents:", {k: round(v, 4) for k, v in lam.items()})
+    assert lam["h"] < -0.01 and lam["alpha"] < -0.01 and lam["f_sr"] < -0.01
+    assert lam["f_e"] > 0.01
+
+
+def test_continuation_shows_the_softening_jump_and_hysteresis_where_scipy_does():
+    """Primary resonance of a backlash case (h=0.05, alpha=0, f_sr=0.1, f_e=0.1), up and down
+    sweeps carrying the state (w_ref tuned at a section). The FMU's max u per frequency and the
+    jump frequencies equal those of the scipy continuation of eq. 6."""
+    from nondim_reference import continuation
+    from gearfmu.plots import jumps
+
+    nd = nondim.Dimensionless(h=0.05, alpha=0.0, f_sr=0.1, f_e=0.1)
+    w = np.round(np.arange(0.54, 0.781, 0.02), 10)
+    st = Settings(transient=40, samples=4, per_period=16)
+    case = Case(nd, rtol=1e-10)
+    found = {}
+    for mode, order in (("up", w), ("down", w[::-1])):
+        pts = sweep(case, "omega", w, st, mode=mode)
+        fmu_max = np.array([p.stats["u"]["max"] for p in pts])
+        ref_max = continuation(nd, list(order), 1.1, 0.0, 40, 4, 16)
+        diff = np.max(np.abs(fmu_max - ref_max))
+        print(f"continuation {mode}: max u FMU vs scipy {diff:.2e}")
+        assert diff < 1e-6, diff
+        j = jumps(pts, "max", 0.1)
+        ref_j = [i for i in range(len(ref_max) - 1) if abs(ref_max[i + 1] - ref_max[i]) > 0.1]
+        assert j == ref_j and len(j) == 1
+        found[mode] = (pts[j[0]].value, pts[j[0] + 1].value)
+    print("jumps (from, to):", found)
+    # Hysteresis: the up sweep jumps at a higher frequency than the down sweep.
+    assert min(found["up"]) > max(found["down"])
