@@ -17,6 +17,43 @@ from reference import fmu_defaults, seed003_rated  # noqa: E402
 REPEATS = 5
 
 
+def sweep_throughput():
+    """Points per second of the 641-point seed 003 bifurcation sweep (scripts/analyze
+    defaults: 400 transient periods, 100 section points, 200 Lyapunov renormalisations),
+    serial and on a 2-worker LocalCluster, and the Dask per-task overhead."""
+    sys.path.insert(0, str(ROOT / "python"))
+    from gearfmu import nondim
+    from gearfmu.executor import DaskExecutor
+    from gearfmu.sweep import Case, Settings, grid, sweep
+
+    case = Case(nondim.Dimensionless())
+    st = Settings(transient=400, samples=100, per_period=1, lyapunov=200)
+    w = grid("0.4:2.0:641")
+    print("[bench] bifurcation sweep, 641 points, serial", flush=True)
+    t0 = time.perf_counter()
+    serial = sweep(case, "omega", w, st, chunk=4)
+    t_serial = time.perf_counter() - t0
+    print("[bench] bifurcation sweep, 641 points, LocalCluster of 2 workers", flush=True)
+    ex = DaskExecutor(n_workers=2)
+    try:
+        ex.client.run(lambda: None)
+        t0 = time.perf_counter()
+        dask = sweep(case, "omega", w, st, executor=ex, chunk=4)
+        t_dask = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        ex.client.gather([ex.client.submit(lambda i: i, i, pure=False) for i in range(400)])
+        overhead = (time.perf_counter() - t0) / 400
+    finally:
+        ex.close()
+    same = all(np.array_equal(a.u, b.u) and a.lyapunov == b.lyapunov for a, b in zip(serial, dask))
+    print(f"[bench] Dask results identical to serial: {same}")
+    return [
+        ("bifurcation sweep points/s, 2-worker LocalCluster (641 points)", 641 / t_dask, 641 / t_serial, "serial, same sweep"),
+        ("sweep cost per point, serial [s]", t_serial / 641, float("nan"), ""),
+        ("Dask per-task overhead, 400 empty tasks [ms]", overhead * 1e3, float("nan"), ""),
+    ]
+
+
 def best_of(n, f, label):
     best = float("inf")
     for i in range(n):
@@ -64,7 +101,7 @@ def main():
         ("fmi2DoStep of zero length [ns]", rust["zero_step_ns"], float("nan"), ""),
         ("fmi2DoStep inside the last internal step [ns]", rust["dense_step_ns"], float("nan"), ""),
         ("fmi2GetReal of 4 outputs [ns]", rust["get_real4_ns"], float("nan"), ""),
-    ]
+    ] + sweep_throughput()
     md = ["| metric | gearfmu | peer | peer value | ratio gearfmu/peer |", "|---|---|---|---|---|"]
     for name, ours, peer, pname in rows:
         ratio = ours / peer if peer == peer else float("nan")

@@ -23,21 +23,38 @@ from .executor import DaskExecutor, stderr_progress
 from .fmu import GEARSTAGE
 from .sweep import Case, Settings, grid, poincare, sweep
 
+def _seed004_gear():
+    """Seed 004: m_red = 3.123e-3 kg (the seed 003 gear's inertias scaled), C_max = 4e5 N/mm,
+    eps = 1.569, kappa = 0.5879, so the mean (median) stiffness C_s = C_max (kappa + (eps-1)(1-kappa))."""
+    g = nondim.Gear()
+    s = 3.123e-3 / g.m_red
+    c_s = 4e8 * (0.5879 + 0.569 * (1 - 0.5879))
+    return nondim.Gear(J_a=g.J_a * s, J_b=g.J_b * s, k_mean=c_s)
+
+
 CASES = {
     # Seed 003, Fig. 2: h = 0.06, alpha = 0.065, f_sr = 0.044, f_e = 0.1.
-    "seed003": nondim.Dimensionless(h=0.06, alpha=0.065, f_sr=0.044, f_e=0.1, omega=1.092),
+    "seed003": Case(nondim.Dimensionless(h=0.06, alpha=0.065, f_sr=0.044, f_e=0.1, omega=1.092)),
+    # Seed 004: rectangular stiffness the only excitation (no TE), linear damping D = 0.062 in
+    # contact and in the gap (k = k_m), omega = nu_s = mesh frequency / sqrt(C_s/m_red). The
+    # static load is not given by the paper: f_sr = 1 (static deflection = half the backlash).
+    "seed004": Case(nondim.Dimensionless(h=0.062, alpha=0.0, f_sr=1.0, f_e=0.0, omega=0.9),
+                    gear=_seed004_gear(), stiffness=nondim.rectangular(1.569, 0.5879)),
 }
 
 
 def case_of(a):
-    nd = CASES[a.case]
+    from dataclasses import replace
+
+    base = replace(CASES[a.case], rtol=a.rtol)
+    nd = base.nd
     for k in ("h", "alpha", "f_sr", "f_e"):
         v = getattr(a, k)
         if v is not None:
             nd = nd.replace(**{k: v})
     if getattr(a, "omega_at", None) is not None:
         nd = nd.replace(omega=a.omega_at)
-    return Case(nd, rtol=a.rtol)
+    return replace(base, nd=nd)
 
 
 def executor_of(a):
@@ -62,15 +79,13 @@ def cmd_bifurcation(a, out):
     dt = time.time() - t0
     if ex:
         ex.close()
-    with open(out / "bifurcation.csv", "w", newline="") as f:
+    name = "bifurcation" if param == "omega" else f"bifurcation_{param}"
+    with open(out / f"{name}.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow([param, "u", "udot", "lyapunov"])
         for p in pts:
             for u, ud in zip(p.u, p.udot):
                 w.writerow([repr(p.value), repr(float(u)), repr(float(ud)), repr(p.lyapunov)])
-    name = "bifurcation" if param == "omega" else f"bifurcation_{param}"
-    if name != "bifurcation":
-        (out / "bifurcation.csv").rename(out / f"{name}.csv")
     at = "" if param == "omega" else f"omega={case.nd.omega:g}, "
     plots.bifurcation(pts, out / f"{name}.png", title=f"seed 003 form: {at}{title(case)}", xlabel=param)
     print(f"[analyze] {len(pts)} points in {dt:.1f} s ({len(pts) / dt:.1f} points/s): "

@@ -20,12 +20,12 @@ within 1e-3 of it (tests/python/test_analysis.py); the statistical error of a ch
 estimate falls as 1/sqrt(n).
 """
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from . import nondim
 from .fmu import cached_slave, GEARSTAGE
-from .sweep import Case
 
 
 def largest(case, transient=300, n=300, every=1, d0=1e-7, fmu=GEARSTAGE):
@@ -58,7 +58,7 @@ def from_section(slave, case, n=300, every=1, d0=1e-7):
         u = read()
         saved = slave.save()
         p = u + d0 * v
-        slave.start(Case(case.nd, gear, p[0], p[1], case.rtol).start_values())
+        slave.start(replace(case, u0=p[0], udot0=p[1]).start_values())
         for k in range(1, every + 1):
             slave.step_to(k * T)
         up = read()

@@ -95,9 +95,17 @@ def te_at_start(nd, gear=Gear()):
     return a * math.sin(q), a * gear.z_a * w_ref(nd, gear) * math.cos(q)
 
 
-def to_fmu(nd, gear=Gear(), u0=None, udot0=0.0, rtol=1e-9, max_step=1e-4):
+def rectangular(eps, kappa):
+    """Seed 004 stiffness: rectangular, contact ratio `eps`, `k_min/k_max = kappa`, with the
+    gear's `k_mean` as its mean (median) stiffness C_s: `k_max = C_s/(kappa + (eps-1)(1-kappa))`."""
+    return ("rectangular", float(eps), float(kappa))
+
+
+def to_fmu(nd, gear=Gear(), u0=None, udot0=0.0, rtol=1e-9, max_step=1e-4, stiffness=None):
     """FMU start values (name -> value) for the dimensionless case `nd` on `gear`, starting
-    at `u(0) = u0` (default: the static equilibrium `1 + f_sr`) and `u'(0) = udot0`."""
+    at `u(0) = u0` (default: the static equilibrium `1 + f_sr`) and `u'(0) = udot0`.
+    `stiffness=rectangular(eps, kappa)` replaces the cosine stiffness by seed 004's
+    rectangular one of the same mean (then `alpha` must be 0; `omega` is `nu_s`)."""
     if u0 is None:
         u0 = 1.0 + nd.f_sr
     b, m = gear.b, gear.m_red
@@ -136,6 +144,13 @@ def to_fmu(nd, gear=Gear(), u0=None, udot0=0.0, rtol=1e-9, max_step=1e-4):
         p[f"te.amplitude[{j}]"] = nd.f_e * b if j == 1 else 0.0
         p[f"te.order[{j}]"] = float(gear.z_a * j)
         p[f"te.phase[{j}]"] = 0.5 * math.pi if j == 1 else 0.0
+    if stiffness is not None:
+        kind, eps, kappa = stiffness
+        if kind != "rectangular" or nd.alpha != 0.0:
+            raise ValueError("stiffness: rectangular(eps, kappa) with alpha = 0")
+        k_max = gear.k_mean / (kappa + (eps - 1.0) * (1.0 - kappa))
+        p.update({"mesh.stiffnessModel": 3, "mesh.contactRatio": eps, "mesh.k_max": k_max,
+                  "mesh.k_min": kappa * k_max, "mesh.k_cos[1]": 0.0})
     return p
 
 

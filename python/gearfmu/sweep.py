@@ -13,7 +13,7 @@ a Poincaré section between points, so the state of the last point starts the ne
 jumps and hysteresis show). Only `omega` can be continued in one run (the one tunable
 parameter); other parameters are swept independently.
 """
-from dataclasses import dataclass, field, asdict
+from dataclasses import dataclass, field, asdict, replace
 import math
 
 import numpy as np
@@ -31,12 +31,15 @@ class Case:
     u0: float = None
     udot0: float = 0.0
     rtol: float = 1e-9
+    #: None (seed 003 cosine stiffness) or `nondim.rectangular(eps, kappa)` (seed 004).
+    stiffness: tuple = None
 
     def with_param(self, name, value):
-        return Case(self.nd.replace(**{name: value}), self.gear, self.u0, self.udot0, self.rtol)
+        return replace(self, nd=self.nd.replace(**{name: value}))
 
     def start_values(self):
-        return nondim.to_fmu(self.nd, self.gear, self.u0, self.udot0, self.rtol)
+        return nondim.to_fmu(self.nd, self.gear, self.u0, self.udot0, self.rtol,
+                             stiffness=self.stiffness)
 
 
 @dataclass(frozen=True)

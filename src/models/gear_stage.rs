@@ -1178,6 +1178,17 @@ impl Model for GearStage {
         }
         self.sys = sys;
         self.integ.rollback(&self.sys, t);
+        // `t` may lie inside the bracket of an event the solver located just after it (a
+        // stiffness segment switch at a Poincaré section, phase = 2 pi n): the mode there is
+        // the one before the event while an indicator is already a hair past zero, and no
+        // sign change would ever fire it. Re-establish a consistent mode, as at an event.
+        let mut y = self.integ.y;
+        let mode = self.sys.on_event(&self.integ.mode, 0, t, &mut y);
+        if mode != self.integ.mode || y != self.integ.y {
+            self.integ.y = y;
+            self.integ.mode = mode;
+            self.integ.refresh(&self.sys);
+        }
         self.out = self.outputs(&self.sys.inputs.clone());
         Ok(())
     }

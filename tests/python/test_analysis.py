@@ -193,3 +193,18 @@ def test_continuation_shows_the_softening_jump_and_hysteresis_where_scipy_does()
     print("jumps (from, to):", found)
     # Hysteresis: the up sweep jumps at a higher frequency than the down sweep.
     assert min(found["up"]) > max(found["down"])
+
+
+def test_continuation_across_a_stiffness_switch_keeps_the_stiffness_switching():
+    """Regression: seed 004's rectangular stiffness switches at phase 2 pi n, exactly at the
+    Poincaré sections where continuation tunes w_ref. Before the fix the mode after the tuning
+    could stay in the old segment for ever (u constant at the k_min equilibrium)."""
+    from gearfmu.cli import CASES
+
+    case = CASES["seed004"].with_param("f_sr", 0.3)
+    st = Settings(transient=100, samples=5, per_period=32)
+    up = sweep(case, "omega", [0.6, 0.62, 0.64], st, mode="up")
+    ind = sweep(case, "omega", [0.6, 0.62, 0.64], st)
+    for a, b in zip(up, ind):
+        assert a.stats["u"]["max"] - a.stats["u"]["min"] > 0.1
+        assert a.stats["u"]["max"] == pytest.approx(b.stats["u"]["max"], abs=1e-6)
