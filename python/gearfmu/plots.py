@@ -64,6 +64,7 @@ def spectrum(f, a, omega, path, title=""):
     ax.axvline(1.0, color="C2", lw=0.8, ls="--", label="natural frequency (1)")
     ax.plot([], [], color="C1", ls=":", label="mesh harmonics k*omega")
     ax.set_xlim(0, min(f[-1], 4 * max(omega, 1.0)))
+    ax.set_ylim(bottom=max(a.max() * 1e-6, 1e-12))
     ax.set_xlabel("frequency / omega_0")
     ax.set_ylabel("amplitude of u")
     ax.set_title(title)
