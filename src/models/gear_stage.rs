@@ -225,13 +225,13 @@ static TABLE: [Variable; vr::COUNT as usize] = {
                 "contact force never pulls the teeth together (Modelica ElastoBacklash)",
             ),
             choice("excitation", 1, EXCITATION, "mesh excitation"),
-            tunable(
+            tunable(parameter(
                 "w_ref",
                 Real,
                 defaults::W_REF,
                 "rad/s",
                 "reference pinion speed of the time-driven excitation (tunable: the excitation angle is integrated, theta' = w_ref, so the mesh phase stays continuous when it changes)",
-            ),
+            )),
             parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0"),
             choice("mesh.stiffnessModel", 2, STIFFNESS_MODELS, "mesh stiffness model"),
             parameter(

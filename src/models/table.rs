@@ -95,15 +95,8 @@ pub const fn parameter(
     )
 }
 
-/// A tunable parameter: may also be set in step mode ([`super::Model::set_tunable`]).
-pub const fn tunable(
-    name: &'static str,
-    kind: Kind,
-    start: f64,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    let mut v = parameter(name, kind, start, unit, description);
+/// `v` made tunable: it may also be set in step mode ([`super::Model::set_tunable`]).
+pub const fn tunable(mut v: Variable) -> Variable {
     v.variability = Variability::Tunable;
     v
 }

@@ -1,21 +1,6 @@
 //! Issue 9 additions: `ddelta_start`, the analysis outputs and the tunable `w_ref`.
+use super::tests::{defaults, inputs};
 use super::*;
-
-fn defaults() -> Vec<f64> {
-    GearStage::variables()
-        .iter()
-        .map(|v| v.start.unwrap_or(0.0))
-        .collect()
-}
-
-fn inputs(tau_a: f64, tau_b: f64) -> Vec<InputSignal> {
-    [tau_a, tau_b]
-        .map(|value| InputSignal {
-            value,
-            ..Default::default()
-        })
-        .to_vec()
-}
 
 /// Time-driven, seed 003 gear, TE `A sin(14 theta + pi/2)`.
 fn time_driven() -> Vec<f64> {

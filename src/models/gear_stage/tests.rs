@@ -1,13 +1,13 @@
 use super::*;
 
-fn defaults() -> Vec<f64> {
+pub(super) fn defaults() -> Vec<f64> {
     GearStage::variables()
         .iter()
         .map(|v| v.start.unwrap_or(0.0))
         .collect()
 }
 
-fn inputs(tau_a: f64, tau_b: f64) -> Vec<InputSignal> {
+pub(super) fn inputs(tau_a: f64, tau_b: f64) -> Vec<InputSignal> {
     vec![
         InputSignal {
             value: tau_a,
