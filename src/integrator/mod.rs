@@ -353,13 +353,24 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         }
     }
 
-    /// Moves the current point back to `t` inside the last step (the inputs change at `t`).
+    /// Moves the current point back to `t` inside the last step (the inputs or the system
+    /// change at `t`). `t` may lie inside the bracket of an event located just after it (the
+    /// step was cut at the bracket's right end): the dense output's mode then holds at `t`
+    /// while one of its indicators is already a hair below zero, and no sign change would
+    /// ever fire it. So the mode is re-established as at an event wherever an indicator of
+    /// the restored mode is negative at `t`.
     pub fn rollback<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64) {
         if t < self.t {
             let (y, mode) = self.state_at(t);
             self.t = t;
             self.y = y;
             self.mode = mode;
+        }
+        let mut ind = [0.0; MAX_INDICATORS];
+        let n = sys.indicators(&self.mode, self.t, &self.y, &mut ind);
+        if let Some(i) = ind[..n].iter().position(|&v| v < 0.0) {
+            self.mode = sys.on_event(&self.mode, i, self.t, &mut self.y);
+            self.stats.events += 1;
         }
         self.refresh(sys);
     }

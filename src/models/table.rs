@@ -95,6 +95,12 @@ pub const fn parameter(
     )
 }
 
+/// `v` made tunable: it may also be set in step mode ([`super::Model::set_tunable`]).
+pub const fn tunable(mut v: Variable) -> Variable {
+    v.variability = Variability::Tunable;
+    v
+}
+
 /// An Integer parameter that selects one of `choices` (listed in the description by
 /// [`Variable::full_description`]).
 pub const fn choice(
