@@ -184,7 +184,7 @@ def test_documentation_page_renders_in_headless_chromium(fmu, extracted, tmp_pat
         pytest.fail("no headless Chromium: run scripts/setup (chromium-headless-shell)")
     page = extracted[fmu.stem] / "documentation" / "index.html"
     shot = tmp_path / "shot.png"
-    subprocess.run([exe, "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--window-size=1100,3000",
+    subprocess.run([exe, "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--window-size=1100,6000",
                     f"--screenshot={shot}", page.as_uri()], capture_output=True, check=True, timeout=120)
     px = np.asarray(Image.open(shot).convert("RGB")).astype(int)
     dark = (px.sum(axis=2) < 200).mean()
