@@ -8,7 +8,8 @@ cross-checked against the same at 1e-13, ARKODE Fehlberg 8(7) and gearfmu DOP853
 process) and the instruction count (valgrind --tool=callgrind, only inside the simulation).
 Ratios "gearfmu / best peer" at equal error 1e-6 and 1e-9 come from log-log interpolation of
 the curves. Also: the energy drift of an undamped free rattle per method, cost against
-simulated time (0.1, 1, 10 s), and the FMI-layer overhead. Writes out/bench.md, out/bench.png
+simulated time (0.1, 1, 10 s), the FMI-layer overhead and the throughput of the analysis
+package's bifurcation sweep. Writes out/bench.md, out/bench.png
 and out/bench.csv. The peer's physics is checked against the FMU (cargo test --test
 sundials_peer) before anything is timed.
 """
@@ -135,6 +136,44 @@ def at_error(points, target):
     return None
 
 
+def sweep_throughput():
+    """Points per second of the 641-point seed 003 bifurcation sweep (scripts/analyze
+    defaults: 400 transient periods, 100 section points, 200 Lyapunov renormalisations),
+    serial and on a 2-worker LocalCluster, and the Dask per-task overhead."""
+    sys.path.insert(0, str(ROOT / "python"))
+    from gearfmu import nondim
+    from gearfmu.executor import DaskExecutor
+    from gearfmu.sweep import Case, Settings, grid, sweep
+
+    case = Case(nondim.Dimensionless())
+    st = Settings(transient=400, samples=100, per_period=1, lyapunov=200)
+    w = grid("0.4:2.0:641")
+    print("[bench] bifurcation sweep, 641 points, serial", flush=True)
+    t0 = time.perf_counter()
+    serial = sweep(case, "omega", w, st, chunk=4)
+    t_serial = time.perf_counter() - t0
+    print("[bench] bifurcation sweep, 641 points, LocalCluster of 2 workers", flush=True)
+    ex = DaskExecutor(n_workers=2)
+    try:
+        ex.client.run(lambda: None)
+        t0 = time.perf_counter()
+        dask = sweep(case, "omega", w, st, executor=ex, chunk=4)
+        t_dask = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        ex.client.gather([ex.client.submit(lambda i: i, i, pure=False) for i in range(400)])
+        overhead = (time.perf_counter() - t0) / 400
+    finally:
+        ex.close()
+    import numpy as np
+    same = all(np.array_equal(a.u, b.u) and a.lyapunov == b.lyapunov for a, b in zip(serial, dask))
+    print(f"[bench] Dask results identical to serial: {same}")
+    return [
+        ("bifurcation sweep points/s, 2-worker LocalCluster (641 points)", 641 / t_dask, 641 / t_serial, "serial, same sweep"),
+        ("sweep cost per point, serial [s]", t_serial / 641, float("nan"), ""),
+        ("Dask per-task overhead, 400 empty tasks [ms]", overhead * 1e3, float("nan"), ""),
+    ]
+
+
 def repeats_for(wall):
     return 7 if wall < 0.02 else 5 if wall < 0.2 else 3
 
@@ -241,6 +280,9 @@ def main():
                         check=True, capture_output=True, text=True).stdout
     bm = {k: float(v) for k, v in (l.split("=") for l in bm.split())}
 
+    log("bifurcation sweep of the analysis package (python/gearfmu)")
+    sweep_rows = sweep_throughput()
+
     # ---- report ----
     md = [f"# Work-precision benchmark (scripts/bench, one run)", "",
           f"Machine: {machine()}.", "",
@@ -322,6 +364,15 @@ def main():
     md.append(f"| fmi2DoStep of zero length [ns] | {bm['zero_step_ns']:.3g} |")
     md.append(f"| fmi2DoStep inside the last internal step [ns] | {bm['dense_step_ns']:.3g} |")
     md.append(f"| fmi2GetReal of 4 outputs [ns] | {bm['get_real4_ns']:.3g} |")
+    md.append("")
+    md.append("## Bifurcation sweep (python/gearfmu analysis package)")
+    md.append("")
+    md.append("| metric | value | peer | peer value | ratio |")
+    md.append("|---|---|---|---|---|")
+    for mname, ours, peer, pname in sweep_rows:
+        ratio = f"{ours / peer:.3g}" if peer == peer else ""
+        pv = f"{peer:.4g}" if peer == peer else ""
+        md.append(f"| {mname} | {ours:.4g} | {pname or '-'} | {pv} | {ratio} |")
     md.append("")
     md.append(f"Whole scripts/bench run: {time.time() - t_start:.0f} s.")
     OUT.mkdir(exist_ok=True)

@@ -13,6 +13,7 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
     ("rad/s", [0, 0, -1, 1]),
     ("rad/s2", [0, 0, -2, 1]),
     ("m", [0, 1, 0, 0]),
+    ("m/s", [0, 1, -1, 0]),
     ("N", [1, 1, -2, 0]),
     ("N/m", [1, 0, -2, 0]),
     ("N.s/m", [1, 0, -1, 0]),
@@ -183,6 +184,7 @@ pub fn causality(c: Causality) -> &'static str {
 pub fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
         Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     }

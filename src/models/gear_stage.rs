@@ -96,8 +96,13 @@ pub mod vr {
     pub const TE_AMPLITUDE: u32 = 61;
     pub const TE_ORDER: u32 = 69;
     pub const TE_PHASE: u32 = 77;
-    pub const SOLVER_METHOD: u32 = 85;
-    pub const COUNT: u32 = 86;
+    pub const X: u32 = 85;
+    pub const X_DOT: u32 = 86;
+    pub const TE_RATE: u32 = 87;
+    pub const PHASE: u32 = 88;
+    pub const DDELTA_START: u32 = 89;
+    pub const SOLVER_METHOD: u32 = 90;
+    pub const COUNT: u32 = 91;
 }
 
 const N: usize = 7;
@@ -176,7 +181,7 @@ const fn te_amplitude_start(j: u32) -> f64 {
 
 /// The variable table, static data (row `i` has value reference `i`, see [`vr`]).
 static TABLE: [Variable; vr::COUNT as usize] = {
-    use table::{choice, input, output, parameter};
+    use table::{choice, input, output, parameter, tunable};
     use Kind::*;
     table::join(&[
         &[
@@ -235,13 +240,13 @@ static TABLE: [Variable; vr::COUNT as usize] = {
                 "contact force never pulls the teeth together (Modelica ElastoBacklash)",
             ),
             choice("excitation", 1, EXCITATION, "mesh excitation"),
-            parameter(
+            tunable(parameter(
                 "w_ref",
                 Real,
                 defaults::W_REF,
                 "rad/s",
-                "reference pinion speed of the time-driven excitation",
-            ),
+                "reference pinion speed of the time-driven excitation (tunable: the excitation angle is integrated, theta' = w_ref, so the mesh phase stays continuous when it changes)",
+            )),
             parameter("mesh.phase0", Real, 0.0, "rad", "mesh phase at phi_a = 0"),
             choice("mesh.stiffnessModel", 2, STIFFNESS_MODELS, "mesh stiffness model"),
             parameter(
@@ -327,6 +332,27 @@ static TABLE: [Variable; vr::COUNT as usize] = {
             |j| (Real, 0.0, "rad"),
             "phase of transmission error"
         ),
+        // Analysis outputs and the initial relative speed (issue 9), appended so that the
+        // value references above stay as they were.
+        &[
+            output("mesh.x", Real, "m", "relative displacement x = delta - e", &[]),
+            output("mesh.xdot", Real, "m/s", "relative speed x' = delta' - e'", &[]),
+            output("mesh.te_rate", Real, "m/s", "transmission error rate e'", &[]),
+            output(
+                "mesh.phase",
+                Real,
+                "rad",
+                "mesh phase z_a*theta + phase0 (unwrapped)",
+                &[],
+            ),
+            parameter(
+                "ddelta_start",
+                Real,
+                0.0,
+                "m/s",
+                "initial mesh deflection rate delta' (unless startInEquilibrium)",
+            ),
+        ],
         &[choice(
             "solver.method",
             1,
@@ -359,6 +385,10 @@ pub struct Mesh {
     damping: MeshDamping,
     time_driven: bool,
     w_ref: f64,
+    /// Phase accumulator of the time-driven excitation: `theta = theta_off + w_ref*(t - t_off)`
+    /// (both 0 until `w_ref` is tuned, so `theta = w_ref*t` bit for bit).
+    theta_off: f64,
+    t_off: f64,
     phase0: f64,
     stiffness: Stiffness,
     te: TransmissionError,
@@ -411,7 +441,7 @@ impl Mesh {
     #[inline]
     fn theta(&self, t: f64, y: &State) -> (f64, f64) {
         if self.time_driven {
-            (self.w_ref * t, self.w_ref)
+            (self.theta_off + self.w_ref * (t - self.t_off), self.w_ref)
         } else {
             (y[PHI], y[W])
         }
@@ -863,7 +893,7 @@ mod initial {
     pub const STIFFNESS: &[u32] = &[STIFFNESS_MODEL, K_MEAN, CONTACT_RATIO, K_MIN, K_MAX, RAMP];
     pub const K_COEFFS: [u32; 16] = range::<16>(K_COS);
     /// Mesh phase: `z_a*theta + phase0`, `theta = phi_a` or `w_ref*t`.
-    pub const PHASE: &[u32] = &[Z_A, EXCITATION, W_REF, PHASE0, PHI_A_START];
+    pub const PHASE_PARAMS: &[u32] = &[Z_A, EXCITATION, W_REF, PHASE0, PHI_A_START];
     /// Transmission error: amplitudes, orders, phases (and the phase above).
     pub const TE_PARAMS: [u32; 24] = range::<24>(TE_AMPLITUDE);
     /// What the start deflection `delta` reads, besides the phase, stiffness and TE.
@@ -877,6 +907,7 @@ mod initial {
         BACKLASH,
         W_A_START,
         DELTA_START,
+        DDELTA_START,
         START_EQ,
     ];
     pub const DAMPING: &[u32] = &[D, D_GAP, NO_PULLING];
@@ -886,15 +917,20 @@ fn initial_dependencies(v: u32) -> Vec<u32> {
     use initial::*;
     use vr::*;
     let stiffness: Vec<u32> = [STIFFNESS, &K_COEFFS].concat();
-    let deflection: Vec<u32> = [DEFLECTION, PHASE, &stiffness, &TE_PARAMS].concat();
+    let deflection: Vec<u32> = [DEFLECTION, PHASE_PARAMS, &stiffness, &TE_PARAMS].concat();
+    // e' = de/dtheta * theta', theta' = w_a (angle-driven) or w_ref.
+    let te_rate: Vec<u32> = [&[W_A_START][..], PHASE_PARAMS, &TE_PARAMS].concat();
     let mut d: Vec<u32> = match v {
         PHI_A => vec![PHI_A_START],
         W_A => vec![W_A_START],
-        // w_b = (rb_a*w_a - delta')/rb_b, delta' = e' with startInEquilibrium.
-        W_B => [&[RB_A, RB_B, W_A_START, START_EQ][..], PHASE, &TE_PARAMS].concat(),
-        PHI_B | DELTA | CONTACT => deflection,
-        TE => [PHASE, &TE_PARAMS[..]].concat(),
-        K => [PHASE, &stiffness].concat(),
+        // w_b = (rb_a*w_a - delta')/rb_b, delta' = ddelta_start or e' with startInEquilibrium.
+        W_B => [&[RB_A, RB_B, DDELTA_START, START_EQ][..], &te_rate].concat(),
+        PHI_B | DELTA | CONTACT | X => deflection,
+        TE => [PHASE_PARAMS, &TE_PARAMS[..]].concat(),
+        TE_RATE => te_rate,
+        X_DOT => [&[DDELTA_START, START_EQ][..], &te_rate].concat(),
+        PHASE => PHASE_PARAMS.to_vec(),
+        K => [PHASE_PARAMS, &stiffness].concat(),
         E_STORED => deflection,
         FORCE | A_A | A_B => [&deflection, DAMPING].concat(),
         E_DISSIPATED | E_INPUT | E_EXCITATION | IMPACTS | STEPS | RHS_EVALS => vec![],
@@ -1007,6 +1043,7 @@ impl Model for GearStage {
         let phi0 = finite(values, vr::PHI_A_START)?;
         let w0 = finite(values, vr::W_A_START)?;
         let delta_start = finite(values, vr::DELTA_START)?;
+        let ddelta_start = finite(values, vr::DDELTA_START)?;
         let rtol = positive(values, vr::RTOL)?;
         if !(1e-14..=0.1).contains(&rtol) {
             return Err(ModelError::var(
@@ -1041,6 +1078,8 @@ impl Model for GearStage {
             damping,
             time_driven: exc == 2.0,
             w_ref,
+            theta_off: 0.0,
+            t_off: 0.0,
             phase0,
             stiffness,
             te,
@@ -1052,7 +1091,7 @@ impl Model for GearStage {
             te_max_order,
             inputs: [inputs[0], inputs[1]],
         };
-        let mut y = State::from([phi0, w0, delta_start, 0.0, 0.0, 0.0, 0.0]);
+        let mut y = State::from([phi0, w0, delta_start, ddelta_start, 0.0, 0.0, 0.0]);
         if param(values, vr::START_EQ) != 0.0 {
             // Equilibrium in the frame that the start torques accelerate as a whole:
             // delta'' = 0  <=>  k(phase0)*g(x) = F_s.
@@ -1176,8 +1215,13 @@ impl Model for GearStage {
         let bad = |what: &str| ModelError::msg(format!("FMU state refused: {what}"));
         let sys = Mesh {
             inputs: self.sys.inputs,
+            theta_off: self.sys.theta_off,
+            t_off: self.sys.t_off,
             ..fresh.sys
         };
+        if !(sys.theta_off.is_finite() && sys.t_off.is_finite()) {
+            return Err(bad("excitation phase accumulator is not finite"));
+        }
         if !sys.inputs.iter().all(|u| {
             u.value.is_finite() && u.t_ref.is_finite() && u.der.iter().all(|d| d.is_finite())
         }) {
@@ -1206,12 +1250,58 @@ impl Model for GearStage {
     }
 
     fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
+        if (vr::X..=vr::PHASE).contains(&v) {
+            let (y, _) = self.integ.state_at(self.t);
+            let kin = self.system_with(inputs).kin(self.t, &y);
+            return match v {
+                vr::X => kin.x,
+                vr::X_DOT => kin.x_dot,
+                vr::TE_RATE => kin.e_dot,
+                _ => kin.phase,
+            };
+        }
         let i = (v - vr::PHI_A) as usize;
         if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
             self.out[i]
         } else {
             self.outputs(inputs)[i]
         }
+    }
+
+    fn step_limit(&self) -> Option<(f64, &'static str)> {
+        Some((self.integ.max_step, "maxStep"))
+    }
+
+    /// `w_ref` (the only tunable parameter): from the current time on the excitation angle
+    /// advances at the new speed, `theta(t) = theta(t_c) + w_ref*(t - t_c)`, so the mesh phase
+    /// and the transmission error are continuous (their rates jump). The solver restarts at
+    /// `t_c`. Refused if the new speed makes the model faster than [`MIN_TIME_SCALE`].
+    fn set_tunable(&mut self, v: u32, value: f64) -> Result<(), ModelError> {
+        if v != vr::W_REF {
+            return Err(ModelError::var(name(v), "is not tunable"));
+        }
+        if value == self.sys.w_ref {
+            return Ok(());
+        }
+        let t = self.t;
+        let mut sys = self.sys.clone();
+        sys.theta_off = self.sys.theta_off + self.sys.w_ref * (t - self.sys.t_off);
+        sys.t_off = t;
+        sys.w_ref = value;
+        let (y, _) = self.integ.state_at(t);
+        let (ts, var) = sys.time_scale(t, &y);
+        if ts < MIN_TIME_SCALE {
+            return Err(ModelError::var(
+                var,
+                format!("makes the fastest time scale of the model {ts:e} s, below {MIN_TIME_SCALE:e} s"),
+            ));
+        }
+        self.sys = sys;
+        // The rollback re-establishes a consistent mode at `t` (a Poincaré section at a
+        // stiffness switch lies inside the bracket of the event located just after it).
+        self.integ.rollback(&self.sys, t);
+        self.out = self.outputs(&self.sys.inputs.clone());
+        Ok(())
     }
 
     fn event_report(&self) -> Option<String> {
@@ -1237,7 +1327,9 @@ impl Model for GearStage {
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {
-        if order != 1 || !(vr::PHI_A..=vr::E_EXCITATION).contains(&v) {
+        if order != 1
+            || !((vr::PHI_A..=vr::E_EXCITATION).contains(&v) || v == vr::X || v == vr::PHASE)
+        {
             return None;
         }
         let sys = self.system_with(inputs);
@@ -1267,10 +1359,14 @@ impl Model for GearStage {
             vr::A_A => along(&|e| e.a_a),
             vr::A_B => along(&|e| e.a_b),
             vr::FORCE => along(&|e| e.f),
+            vr::X => v0.x_dot,
+            vr::PHASE => v0.phase_dot,
             _ => return None,
         })
     }
 }
 
+#[cfg(test)]
+mod analysis_tests;
 #[cfg(test)]
 mod tests;
