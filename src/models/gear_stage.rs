@@ -18,7 +18,7 @@
 //! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
-use super::{table, InputSignal, Kind, Model, ModelError, Variable};
+use super::{params, table, InputSignal, Kind, Model, ModelError, Variable};
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::harmonics::Harmonics;
@@ -642,36 +642,15 @@ fn name(v: u32) -> &'static str {
 }
 
 fn positive(values: &[f64], v: u32) -> Result<f64, ModelError> {
-    let x = param(values, v);
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(ModelError::var(
-            name(v),
-            format!("must be finite and > 0, got {x}"),
-        ))
-    }
+    params::positive(&TABLE, values, v)
 }
 
 fn non_negative(values: &[f64], v: u32) -> Result<f64, ModelError> {
-    let x = param(values, v);
-    if x.is_finite() && x >= 0.0 {
-        Ok(x)
-    } else {
-        Err(ModelError::var(
-            name(v),
-            format!("must be finite and >= 0, got {x}"),
-        ))
-    }
+    params::non_negative(&TABLE, values, v)
 }
 
 fn finite(values: &[f64], v: u32) -> Result<f64, ModelError> {
-    let x = param(values, v);
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(ModelError::var(name(v), format!("must be finite, got {x}")))
-    }
+    params::finite(&TABLE, values, v)
 }
 
 fn array<const K: usize>(values: &[f64], base: u32) -> Result<[f64; K], ModelError> {

@@ -11,6 +11,7 @@ pub mod harmonics;
 pub mod mesh_force;
 pub mod stiffness;
 pub mod transmission_error;
+pub mod wave_line;
 
 /// Reduced (equivalent) mass of a gear pair on the line of action \[kg\]:
 /// `m_red = 1 / (rb_a^2/J_a + rb_b^2/J_b)` (seed 003, eq. 2: `J1 J2 / (J2 R1^2 + J1 R2^2)`).

@@ -1,0 +1,392 @@
+//! `Shaft`: a compliant-type torsional shaft between two flanges. It takes the angles and
+//! speeds of both ends and gives the torques it applies to them.
+//!
+//! * `shaftModel = 1`, massless spring–damper: `T = c (phi_b - phi_a) + d (w_b - w_a)`.
+//! * `shaftModel = 2`, distributed elastic shaft by the wave method of seed 000
+//!   ([`crate::physics::wave_line`]): `a = sqrt(G/rho)`, `I_p = pi (D^4 - d^4)/32`,
+//!   travel time `T_d = length/a`, impedance `Z = I_p sqrt(G rho)`; the shaft's own inertia
+//!   `rho I_p length` is carried by the line.
+//!
+//! Material damping (both models): a viscous damper `d` between the ends, in parallel with
+//! the line. Seed 000 applies the shaft material damping as the boundary moment
+//! `c_l l theta_xt`; with the end-to-end mean strain rate `theta_xt = (w_b - w_a)/l` this is
+//! `d (w_b - w_a)` with `d = c_l`. It dissipates exactly `d (w_b - w_a)^2`, leaves the static
+//! twist alone and gives model 1 as the limit of model 2 for a vanishing shaft inertia.
+//!
+//! Ports: `flange_a.tau = T(0)`, `flange_b.tau = -T(L)` (the torques the shaft applies to
+//! what is connected; `T` the internal torque, positive for `phi_b > phi_a`).
+//!
+//! Model 2 between communication points: each end follows the trajectory
+//! `psi(t) = psi_k + integral of w(t) + kappa (t - t_k)`, `w(t)` the speed input extrapolated
+//! by its derivatives when the master gives them (held otherwise), and the constant `kappa =
+//! (phi(t_k) - psi_k)/h` steers the trajectory back onto the angle input, so the line's end
+//! angles never drift from the inputs by more than one step's extrapolation error. Each cell
+//! of the line takes the mean speed `(psi(end) - psi(start))/dt` over it.
+use super::params::{self, param};
+use super::{table, InputSignal, Kind, Model, ModelError, Variable};
+use crate::physics::wave_line::WaveLine;
+use serde::{Deserialize, Serialize};
+
+/// Most wave cells one doStep may compute (bounds the work of a call).
+pub const MAX_CELLS_PER_STEP: f64 = 1e7;
+
+/// Value references. Row `vr` of [`Shaft::variables`].
+pub mod vr {
+    pub const PHI_A: u32 = 0;
+    pub const W_A: u32 = 1;
+    pub const PHI_B: u32 = 2;
+    pub const W_B: u32 = 3;
+    pub const TAU_A: u32 = 4;
+    pub const TAU_B: u32 = 5;
+    pub const TWIST: u32 = 6;
+    pub const TAU_MID: u32 = 7;
+    pub const E_STORED: u32 = 8;
+    pub const E_DISSIPATED: u32 = 9;
+    pub const E_INPUT: u32 = 10;
+    pub const MODEL: u32 = 11;
+    pub const C: u32 = 12;
+    pub const D: u32 = 13;
+    pub const G: u32 = 14;
+    pub const RHO: u32 = 15;
+    pub const LENGTH: u32 = 16;
+    pub const D_OUTER: u32 = 17;
+    pub const D_INNER: u32 = 18;
+    pub const CELLS: u32 = 19;
+    pub const COUNT: u32 = 20;
+}
+
+/// Steel shaft, 1 m long, 100 mm solid.
+mod defaults {
+    pub const G: f64 = 8.1e10;
+    pub const RHO: f64 = 7850.0;
+    pub const LENGTH: f64 = 1.0;
+    pub const D_OUTER: f64 = 0.1;
+    /// `G I_p / length` of the default geometry.
+    pub const C: f64 = 795_215.640_439_916_5;
+}
+
+const SHAFT_MODELS: &[(i32, &str)] = &[(1, "massless spring-damper"), (2, "wave method")];
+
+const ALL_INPUTS: &[u32] = &[vr::PHI_A, vr::W_A, vr::PHI_B, vr::W_B];
+const ANGLES: &[u32] = &[vr::PHI_A, vr::PHI_B];
+
+static TABLE: [Variable; vr::COUNT as usize] = {
+    use table::{choice, input, output, parameter};
+    use Kind::*;
+    table::join(&[&[
+        input("flange_a.phi", "rad", "angle of end a"),
+        input("flange_a.w", "rad/s", "speed of end a"),
+        input("flange_b.phi", "rad", "angle of end b"),
+        input("flange_b.w", "rad/s", "speed of end b"),
+        output(
+            "flange_a.tau",
+            Real,
+            "N.m",
+            "torque the shaft applies at end a",
+            ALL_INPUTS,
+        ),
+        output(
+            "flange_b.tau",
+            Real,
+            "N.m",
+            "torque the shaft applies at end b",
+            ALL_INPUTS,
+        ),
+        output("twist", Real, "rad", "phi_b - phi_a", ANGLES),
+        output(
+            "tau_mid",
+            Real,
+            "N.m",
+            "internal torque at mid-length",
+            ALL_INPUTS,
+        ),
+        output(
+            "energy.stored",
+            Real,
+            "J",
+            "strain (+ kinetic, model 2) energy of the shaft",
+            ANGLES,
+        ),
+        output(
+            "energy.dissipated",
+            Real,
+            "J",
+            "energy dissipated by the damping d",
+            &[],
+        ),
+        output(
+            "energy.input",
+            Real,
+            "J",
+            "work done on the shaft at its ends",
+            &[],
+        ),
+        choice("shaftModel", 1, SHAFT_MODELS, "shaft model"),
+        parameter(
+            "c",
+            Real,
+            defaults::C,
+            "N.m/rad",
+            "torsional stiffness (model 1)",
+        ),
+        parameter(
+            "d",
+            Real,
+            0.0,
+            "N.m.s/rad",
+            "material damping between the ends (seed 000 c_l)",
+        ),
+        parameter("G", Real, defaults::G, "Pa", "shear modulus (model 2)"),
+        parameter("rho", Real, defaults::RHO, "kg/m3", "density (model 2)"),
+        parameter(
+            "length",
+            Real,
+            defaults::LENGTH,
+            "m",
+            "shaft length (model 2)",
+        ),
+        parameter(
+            "d_outer",
+            Real,
+            defaults::D_OUTER,
+            "m",
+            "outer diameter (model 2)",
+        ),
+        parameter(
+            "d_inner",
+            Real,
+            0.0,
+            "m",
+            "bore diameter, 0 for a solid shaft (model 2)",
+        ),
+        parameter(
+            "waveCells",
+            Integer,
+            32.0,
+            "",
+            "cells per travel time of the wave line, 2..100000 (model 2)",
+        ),
+    ]])
+};
+
+/// The two shaft models.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+enum Body {
+    Massless { c: f64 },
+    Wave(WaveLine),
+}
+
+/// The Shaft FMU model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Shaft {
+    body: Body,
+    d: f64,
+    t: f64,
+    /// End trajectories at `t` (model 2) \[rad\].
+    psi: [f64; 2],
+    /// End trajectories at the start of the line's next cell (model 2) \[rad\].
+    psi_cell: [f64; 2],
+    e_diss: f64,
+    e_in: f64,
+}
+
+/// Stiffness, travel time, impedance of the geometry \[N.m/rad, s, N.m.s/rad\].
+pub fn wave_parameters(
+    g: f64,
+    rho: f64,
+    length: f64,
+    d_outer: f64,
+    d_inner: f64,
+) -> (f64, f64, f64) {
+    let ip = std::f64::consts::PI * (d_outer.powi(4) - d_inner.powi(4)) / 32.0;
+    let a = (g / rho).sqrt();
+    (g * ip / length, length / a, ip * (g * rho).sqrt())
+}
+
+/// `integral of u from t0 to t1` for an input polynomial.
+fn integral(u: &InputSignal, t0: f64, t1: f64) -> f64 {
+    let prim = |t: f64| {
+        let s = t - u.t_ref;
+        s * (u.value + s * (u.der[0] / 2.0 + s * u.der[1] / 6.0))
+    };
+    prim(t1) - prim(t0)
+}
+
+/// 3-point Gauss–Legendre rule on `[t0, t1]` (exact for polynomials of degree 5).
+fn gauss3(t0: f64, t1: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let (m, r) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
+    let x = (0.6f64).sqrt() * r;
+    r * (5.0 * f(m - x) + 8.0 * f(m) + 5.0 * f(m + x)) / 9.0
+}
+
+impl Shaft {
+    fn ends(inputs: &[InputSignal], t: f64) -> [f64; 4] {
+        [
+            inputs[0].at(t),
+            inputs[1].at(t),
+            inputs[2].at(t),
+            inputs[3].at(t),
+        ]
+    }
+
+    /// `(tau_a, tau_b, tau_mid, stored)` at the current time.
+    fn state_outputs(&self, inputs: &[InputSignal]) -> (f64, f64, f64, f64) {
+        let [pa, wa, pb, wb] = Self::ends(inputs, self.t);
+        let damper = self.d * (wb - wa);
+        match &self.body {
+            Body::Massless { c } => {
+                let tw = pb - pa;
+                let t = c * tw + damper;
+                (t, -t, t, 0.5 * c * tw * tw)
+            }
+            Body::Wave(line) => {
+                let e = line.end_torques(wa, wb);
+                (
+                    e.at_a + damper,
+                    -(e.at_b + damper),
+                    line.mid_torque() + damper,
+                    line.stored_energy(),
+                )
+            }
+        }
+    }
+
+    fn step_massless(&mut self, c: f64, inputs: &[InputSignal], t: f64, h: f64) {
+        let d = self.d;
+        let dw = |s: f64| inputs[3].at(s) - inputs[1].at(s);
+        let torque = |s: f64| c * (inputs[2].at(s) - inputs[0].at(s)) + d * dw(s);
+        // Work on the shaft: -(tau_a w_a + tau_b w_b) = T (w_b - w_a).
+        self.e_in += gauss3(t, t + h, |s| torque(s) * dw(s));
+        self.e_diss += gauss3(t, t + h, |s| d * dw(s) * dw(s));
+    }
+
+    /// Model 2: computes every cell of the line that ends by `t + h`.
+    fn step_wave(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+        let Body::Wave(line) = &mut self.body else {
+            unreachable!("step_wave on a wave shaft")
+        };
+        let dt = line.cell();
+        let t_end = t + h;
+        let cells = (t_end - line.cell_start(line.next_cell())) / dt;
+        if cells > MAX_CELLS_PER_STEP {
+            return Err(ModelError::msg(format!(
+                "a communication step of {h} s spans {cells:.3e} wave cells of {dt:.3e} s (at most {MAX_CELLS_PER_STEP:e} per doStep): take shorter steps or fewer waveCells"
+            )));
+        }
+        let speed = [&inputs[1], &inputs[3]];
+        let kappa = [
+            (inputs[0].at(t) - self.psi[0]) / h,
+            (inputs[2].at(t) - self.psi[1]) / h,
+        ];
+        let psi0 = self.psi;
+        let traj = |e: usize, s: f64| psi0[e] + integral(speed[e], t, s) + kappa[e] * (s - t);
+        let tol = 1e-9 * dt;
+        loop {
+            let j = line.next_cell();
+            let t1 = line.cell_start(j + 1);
+            if t1 > t_end + tol {
+                break;
+            }
+            let psi1 = [traj(0, t1), traj(1, t1)];
+            let wa = (psi1[0] - self.psi_cell[0]) / dt;
+            let wb = (psi1[1] - self.psi_cell[1]) / dt;
+            self.psi_cell = psi1;
+            let e = line.advance(wa, wb);
+            let dw = wb - wa;
+            let tau_a = e.at_a + self.d * dw;
+            let tau_b = -(e.at_b + self.d * dw);
+            self.e_in -= (tau_a * wa + tau_b * wb) * dt;
+            self.e_diss += self.d * dw * dw * dt;
+        }
+        self.psi = [traj(0, t_end), traj(1, t_end)];
+        Ok(())
+    }
+}
+
+impl Model for Shaft {
+    const NAME: &'static str = "Shaft";
+    const GUID: &'static str = "{7d4e1f60-2b3a-4c8d-9e5f-1a2b3c4d5e02}";
+    const DESCRIPTION: &'static str =
+        "Torsional shaft: massless spring-damper or distributed elastic shaft by the wave (d'Alembert) method";
+
+    fn variables() -> &'static [Variable] {
+        &TABLE
+    }
+
+    fn initialize(
+        values: &[f64],
+        inputs: &[InputSignal],
+        t0: f64,
+        _tolerance: Option<f64>,
+    ) -> Result<Self, ModelError> {
+        params::finite_inputs(&TABLE, inputs)?;
+        let d = params::non_negative(&TABLE, values, vr::D)?;
+        let [pa, wa, pb, wb] = Self::ends(inputs, t0);
+        let body = match param(values, vr::MODEL) as i32 {
+            1 => Body::Massless {
+                c: params::positive(&TABLE, values, vr::C)?,
+            },
+            2 => {
+                let g = params::positive(&TABLE, values, vr::G)?;
+                let rho = params::positive(&TABLE, values, vr::RHO)?;
+                let length = params::positive(&TABLE, values, vr::LENGTH)?;
+                let d_o = params::positive(&TABLE, values, vr::D_OUTER)?;
+                let d_i = params::non_negative(&TABLE, values, vr::D_INNER)?;
+                if d_i >= d_o {
+                    return Err(ModelError::var(
+                        "d_inner",
+                        format!("must be < d_outer = {d_o}, got {d_i}"),
+                    ));
+                }
+                let n = params::in_range(&TABLE, values, vr::CELLS, 2.0, 1e5)? as usize;
+                let (k, td, z) = wave_parameters(g, rho, length, d_o, d_i);
+                Body::Wave(WaveLine::new(z, td, n, t0, k * (pb - pa), wa, wb))
+            }
+            m => {
+                return Err(ModelError::var(
+                    "shaftModel",
+                    format!("must be 1 (massless) or 2 (wave), got {m}"),
+                ))
+            }
+        };
+        Ok(Shaft {
+            body,
+            d,
+            t: t0,
+            psi: [pa, pb],
+            psi_cell: [pa, pb],
+            e_diss: 0.0,
+            e_in: 0.0,
+        })
+    }
+
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+        match self.body {
+            Body::Massless { c } => self.step_massless(c, inputs, t, h),
+            Body::Wave(_) => self.step_wave(inputs, t, h)?,
+        }
+        self.t = t + h;
+        Ok(())
+    }
+
+    fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
+        let out = || self.state_outputs(inputs);
+        match v {
+            vr::TAU_A => out().0,
+            vr::TAU_B => out().1,
+            vr::TWIST => inputs[2].at(self.t) - inputs[0].at(self.t),
+            vr::TAU_MID => out().2,
+            vr::E_STORED => out().3,
+            vr::E_DISSIPATED => self.e_diss,
+            vr::E_INPUT => self.e_in,
+            _ => f64::NAN,
+        }
+    }
+
+    fn output_derivative(&self, _vr: u32, _order: i32, _inputs: &[InputSignal]) -> Option<f64> {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests;

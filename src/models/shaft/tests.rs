@@ -1,0 +1,396 @@
+use super::*;
+
+fn defaults() -> Vec<f64> {
+    Shaft::variables()
+        .iter()
+        .map(|v| v.start.unwrap_or(0.0))
+        .collect()
+}
+
+fn held(v: f64) -> InputSignal {
+    InputSignal {
+        value: v,
+        ..Default::default()
+    }
+}
+
+/// Inputs of a rigid-body motion `phi(t) = p + w t + a t^2/2` of each end, given to the shaft
+/// with their derivatives at `t`.
+fn moving(t: f64, ends: [(f64, f64, f64); 2]) -> Vec<InputSignal> {
+    let mut u = Vec::new();
+    for (p, w, a) in ends {
+        u.push(InputSignal {
+            value: p,
+            t_ref: t,
+            der: [w, a],
+        });
+        u.push(InputSignal {
+            value: w,
+            t_ref: t,
+            der: [a, 0.0],
+        });
+    }
+    u
+}
+
+fn wave_values(g: f64, rho: f64, length: f64, cells: f64) -> Vec<f64> {
+    let mut v = defaults();
+    v[vr::MODEL as usize] = 2.0;
+    v[vr::G as usize] = g;
+    v[vr::RHO as usize] = rho;
+    v[vr::LENGTH as usize] = length;
+    v[vr::CELLS as usize] = cells;
+    v
+}
+
+#[test]
+fn massless_static_twist_is_torque_over_stiffness() {
+    let mut v = defaults();
+    v[vr::C as usize] = 2.5e5;
+    v[vr::D as usize] = 40.0;
+    let u = vec![held(0.1), held(0.0), held(0.1 + 4e-3), held(0.0)];
+    let mut s = Shaft::initialize(&v, &u, 0.0, None).unwrap();
+    for k in 0..10 {
+        s.do_step(&u, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let tau = s.output(vr::TAU_A, &u);
+    assert!((tau / 2.5e5 - 4e-3).abs() < 1e-15, "twist {}", tau / 2.5e5);
+    assert_eq!(s.output(vr::TAU_B, &u), -tau);
+    assert_eq!(s.output(vr::TAU_MID, &u), tau);
+    assert!((s.output(vr::TWIST, &u) - 4e-3).abs() < 1e-15);
+    assert!((s.output(vr::E_STORED, &u) - 0.5 * 2.5e5 * 16e-6).abs() < 1e-12);
+}
+
+/// Work done at the ends = change of stored energy + dissipated energy, for end motions with
+/// accelerations the master passes as input derivatives.
+fn check_energy_balance(v: &[f64], tol: f64) {
+    let (h, n) = (2e-4, 500);
+    let motion = |t: f64| {
+        let aa = 300.0 * (40.0 * t).sin();
+        let ab = -200.0 * (25.0 * t).cos();
+        [(0.0, 5.0, aa), (0.001, 5.0, ab)]
+    };
+    // Integrate the end motions exactly per step (piecewise-constant acceleration).
+    let mut ends = [(0.0, 5.0), (0.001, 5.0)];
+    let mk = |t: f64, ends: &[(f64, f64); 2]| {
+        let m = motion(t);
+        moving(
+            t,
+            [
+                (ends[0].0, ends[0].1, m[0].2),
+                (ends[1].0, ends[1].1, m[1].2),
+            ],
+        )
+    };
+    let mut s = Shaft::initialize(v, &mk(0.0, &ends), 0.0, None).unwrap();
+    let e0 = s.output(vr::E_STORED, &mk(0.0, &ends));
+    let mut peak: f64 = e0;
+    for k in 0..n {
+        let t = k as f64 * h;
+        let u = mk(t, &ends);
+        s.do_step(&u, t, h).unwrap();
+        for (e, m) in ends.iter_mut().zip(motion(t)) {
+            e.0 += e.1 * h + 0.5 * m.2 * h * h;
+            e.1 += m.2 * h;
+        }
+        peak = peak.max(s.output(vr::E_STORED, &mk(t + h, &ends)));
+    }
+    let u = mk(n as f64 * h, &ends);
+    let (e_in, e_st, e_d) = (
+        s.output(vr::E_INPUT, &u),
+        s.output(vr::E_STORED, &u),
+        s.output(vr::E_DISSIPATED, &u),
+    );
+    assert!(e_d > 0.0);
+    let residual = e_in - (e_st - e0) - e_d;
+    assert!(
+        residual.abs() < tol * peak,
+        "input {e_in}, stored {e_st} - {e0}, dissipated {e_d}: residual {residual}"
+    );
+}
+
+#[test]
+fn massless_energy_balance_closes() {
+    let mut v = defaults();
+    v[vr::D as usize] = 150.0;
+    check_energy_balance(&v, 1e-12);
+}
+
+#[test]
+fn wave_energy_balance_closes() {
+    let mut v = wave_values(8.1e10, 7850.0, 1.0, 16.0);
+    v[vr::D as usize] = 150.0;
+    check_energy_balance(&v, 1e-12);
+}
+
+#[test]
+fn wave_static_twist_is_torque_over_stiffness() {
+    let v = wave_values(8.1e10, 7850.0, 1.3, 8.0);
+    let (k, _, _) = wave_parameters(8.1e10, 7850.0, 1.3, 0.1, 0.0);
+    let u = vec![held(0.0), held(0.0), held(2e-3), held(0.0)];
+    let mut s = Shaft::initialize(&v, &u, 0.0, None).unwrap();
+    for j in 0..100 {
+        s.do_step(&u, j as f64 * 1e-4, 1e-4).unwrap();
+        let tau = s.output(vr::TAU_A, &u);
+        assert!((tau - k * 2e-3).abs() < 1e-9 * tau, "{tau}");
+        assert!((s.output(vr::TAU_B, &u) + tau).abs() < 1e-9 * tau);
+        assert!((s.output(vr::TAU_MID, &u) - tau).abs() < 1e-9 * tau);
+    }
+}
+
+#[test]
+fn wave_torque_step_arrives_after_exactly_the_travel_time() {
+    // End a starts turning at w0 at t = 0, end b is held: the torque at b is 0 before T_d,
+    // and the reflected wave 2 Z w0 from T_d on (communication step = one cell).
+    let v = wave_values(8.1e10, 7850.0, 1.0, 16.0);
+    let (_, td, z) = wave_parameters(8.1e10, 7850.0, 1.0, 0.1, 0.0);
+    let (w0, h) = (2.0, td / 16.0);
+    let u_at = |t: f64| vec![held(w0 * t), held(w0), held(0.0), held(0.0)];
+    let rest = vec![held(0.0); 4];
+    let mut s = Shaft::initialize(&v, &rest, 0.0, None).unwrap();
+    for k in 0..40 {
+        let t = k as f64 * h;
+        let tau_b = s.output(vr::TAU_B, &u_at(t));
+        let tau_a = s.output(vr::TAU_A, &u_at(t));
+        let (want_b, want_a) = match k {
+            0..=15 => (0.0, -z * w0),
+            16..=31 => (2.0 * z * w0, -z * w0),
+            _ => (2.0 * z * w0, -3.0 * z * w0),
+        };
+        assert!(
+            (tau_b - want_b).abs() < 1e-9 * z * w0,
+            "t = {t}: tau_b {tau_b}, want {want_b}"
+        );
+        assert!(
+            (tau_a - want_a).abs() < 1e-9 * z * w0,
+            "t = {t}: tau_a {tau_a}, want {want_a}"
+        );
+        s.do_step(&u_at(t), t, h).unwrap();
+    }
+}
+
+/// Roots of the frequency equation of a free–free shaft (inertia `J_s`) between end inertias
+/// `J_1 = mu1 J_s`, `J_2 = mu2 J_s`: `(mu1 + mu2) L cos L + (1 - mu1 mu2 L^2) sin L = 0`,
+/// `L = omega T_d` (from `theta = A cos(beta x) + B sin(beta x)` and the end equations
+/// `J_1 theta_tt(0) = G I_p theta_x(0)`, `J_2 theta_tt(L) = -G I_p theta_x(L)`).
+fn frequency_roots(mu1: f64, mu2: f64, n: usize) -> Vec<f64> {
+    let f = |l: f64| (mu1 + mu2) * l * l.cos() + (1.0 - mu1 * mu2 * l * l) * l.sin();
+    let mut roots = Vec::new();
+    let (mut a, step) = (1e-3, 1e-3);
+    while roots.len() < n {
+        let b = a + step;
+        if f(a) * f(b) < 0.0 {
+            let (mut lo, mut hi) = (a, b);
+            for _ in 0..100 {
+                let m = 0.5 * (lo + hi);
+                if f(lo) * f(m) <= 0.0 {
+                    hi = m
+                } else {
+                    lo = m
+                }
+            }
+            roots.push(0.5 * (lo + hi));
+        }
+        a = b;
+    }
+    roots
+}
+
+/// Frequency of the largest peak of the Hann-windowed spectrum of `x` (samples `h` apart) in
+/// `[f_lo, f_hi]` \[Hz\]: a scan, then golden-section refinement.
+fn peak_frequency(x: &[f64], h: f64, f_lo: f64, f_hi: f64) -> f64 {
+    let n = x.len();
+    let win: Vec<f64> = (0..n)
+        .map(|k| {
+            let s = (std::f64::consts::PI * k as f64 / (n - 1) as f64).sin();
+            s * s * x[k]
+        })
+        .collect();
+    let mag = |f: f64| {
+        let w = std::f64::consts::TAU * f * h;
+        let (mut re, mut im) = (0.0, 0.0);
+        for (k, v) in win.iter().enumerate() {
+            let (s, c) = (w * k as f64).sin_cos();
+            re += v * c;
+            im += v * s;
+        }
+        re * re + im * im
+    };
+    let m = 400;
+    let df = (f_hi - f_lo) / m as f64;
+    let best = (0..=m)
+        .map(|i| f_lo + i as f64 * df)
+        .max_by(|a, b| mag(*a).total_cmp(&mag(*b)))
+        .unwrap();
+    let (mut a, mut b) = (best - df, best + df);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..60 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if mag(c) > mag(d) {
+            b = d
+        } else {
+            a = c
+        }
+    }
+    0.5 * (a + b)
+}
+
+#[test]
+fn wave_shaft_between_inertias_rings_at_the_transcendental_roots() {
+    // T_d = 1 ms; end inertias J_s and 2 J_s; free vibration from opposite end speeds.
+    let (g, rho) = (8.1e10f64, 7850.0);
+    let length = (g / rho).sqrt() * 1e-3;
+    let cells = 64.0;
+    let v = wave_values(g, rho, length, cells);
+    let (_, td, z) = wave_parameters(g, rho, length, 0.1, 0.0);
+    let js = z * td;
+    let (mu1, mu2) = (1.0, 2.0);
+    let (j1, j2) = (mu1 * js, mu2 * js);
+    let h = td / cells;
+    // Inertias coupled to the shaft with the direct feedthrough resolved over each step: the
+    // torque held over [t_k, t_k + h] is the shaft's output at t_k for the step-mean end
+    // speeds w_k + a h/2 (a fixed point, 4 iterations), the acceleration a = tau/J is
+    // integrated exactly, and the shaft gets angle, speed and acceleration. (A master that
+    // holds the torque for the speeds at t_k instead sees each end inertia reduced by Z h/2,
+    // a first-order error: see the README.)
+    let mut st = [(0.0, 1.0), (0.0, -0.5)];
+    let inputs = |t: f64, st: &[(f64, f64); 2], acc: [f64; 2]| {
+        moving(t, [(st[0].0, st[0].1, acc[0]), (st[1].0, st[1].1, acc[1])])
+    };
+    let mut s = Shaft::initialize(&v, &inputs(0.0, &st, [0.0, 0.0]), 0.0, None).unwrap();
+    let steps = (0.5 / h) as usize;
+    let mut rec = Vec::with_capacity(steps);
+    for k in 0..steps {
+        let t = k as f64 * h;
+        let mut acc = [0.0, 0.0];
+        for _ in 0..4 {
+            let mean = [
+                (st[0].0, st[0].1 + 0.5 * acc[0] * h),
+                (st[1].0, st[1].1 + 0.5 * acc[1] * h),
+            ];
+            let u = inputs(t, &mean, [0.0, 0.0]);
+            acc = [s.output(vr::TAU_A, &u) / j1, s.output(vr::TAU_B, &u) / j2];
+        }
+        rec.push(acc[0] * j1);
+        s.do_step(&inputs(t, &st, acc), t, h).unwrap();
+        for (e, a) in st.iter_mut().zip(acc) {
+            e.0 += e.1 * h + 0.5 * a * h * h;
+            e.1 += a * h;
+        }
+    }
+    let roots = frequency_roots(mu1, mu2, 4);
+    let hz = |l: f64| l / (std::f64::consts::TAU * td);
+    for i in 0..3 {
+        let lo = if i == 0 {
+            0.5 * roots[0]
+        } else {
+            0.5 * (roots[i - 1] + roots[i])
+        };
+        let hi = 0.5 * (roots[i] + roots[i + 1]);
+        let f = peak_frequency(&rec, h, hz(lo), hz(hi));
+        let err = (f - hz(roots[i])).abs() / hz(roots[i]);
+        println!(
+            "mode {}: simulated {f:.4} Hz, transcendental root {:.4} Hz, error {err:.2e}",
+            i + 1,
+            hz(roots[i])
+        );
+        assert!(err < 1e-3, "mode {}: {f} Hz vs {} Hz", i + 1, hz(roots[i]));
+    }
+}
+
+#[test]
+fn wave_shaft_tends_to_the_massless_shaft_as_its_inertia_vanishes() {
+    // End a oscillates (10 Hz, 1 mrad), end b is held; the torque at b of the wave shaft
+    // approaches the massless one, c*phi_a, with the error falling with the shaft inertia.
+    let (g, length) = (8.1e10, 1.0);
+    let (om, amp) = (std::f64::consts::TAU * 10.0, 1e-3);
+    let run = |v: &[f64]| {
+        let h = 1e-5;
+        let u_at = |t: f64| {
+            vec![
+                InputSignal {
+                    value: amp * (om * t).sin(),
+                    t_ref: t,
+                    der: [amp * om * (om * t).cos(), -amp * om * om * (om * t).sin()],
+                },
+                InputSignal {
+                    value: amp * om * (om * t).cos(),
+                    t_ref: t,
+                    der: [-amp * om * om * (om * t).sin(), 0.0],
+                },
+                held(0.0),
+                held(0.0),
+            ]
+        };
+        let mut s = Shaft::initialize(v, &u_at(0.0), 0.0, None).unwrap();
+        let mut out = Vec::new();
+        for k in 0..20_000 {
+            let t = k as f64 * h;
+            s.do_step(&u_at(t), t, h).unwrap();
+            out.push(s.output(vr::TAU_B, &u_at(t + h)));
+        }
+        out
+    };
+    let (k, _, _) = wave_parameters(g, 7850.0, length, 0.1, 0.0);
+    let mut m = defaults();
+    m[vr::C as usize] = k;
+    let reference = run(&m);
+    let peak = reference.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let mut errs = Vec::new();
+    for scale in [1e-2, 1e-4] {
+        let w = run(&wave_values(g, 7850.0 * scale, length, 8.0));
+        let e = w
+            .iter()
+            .zip(&reference)
+            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()))
+            / peak;
+        println!("rho scaled by {scale:e}: max |tau_b - tau_b(massless)| / peak = {e:.2e}");
+        errs.push(e);
+    }
+    // First order in T_d (which falls by 10 for each factor 100 in rho).
+    assert!(errs[1] < 0.15 * errs[0], "{errs:?}");
+    assert!(errs[1] < 3e-5, "{errs:?}");
+}
+
+#[test]
+fn bad_parameters_are_rejected_by_name() {
+    let u = vec![held(0.0); 4];
+    let cases: &[(u32, f64, &str)] = &[
+        (vr::LENGTH, -1.0, "length"),
+        (vr::RHO, 0.0, "rho"),
+        (vr::G, f64::NAN, "G"),
+        (vr::D_INNER, 0.2, "d_inner"),
+        (vr::CELLS, 1.0, "waveCells"),
+        (vr::D, -1.0, "d"),
+    ];
+    for &(r, x, name) in cases {
+        let mut v = wave_values(8.1e10, 7850.0, 1.0, 8.0);
+        v[r as usize] = x;
+        let e = Shaft::initialize(&v, &u, 0.0, None).unwrap_err();
+        assert_eq!(e.variable.as_deref(), Some(name), "{e}");
+    }
+    let mut v = defaults();
+    v[vr::C as usize] = 0.0;
+    assert_eq!(
+        Shaft::initialize(&v, &u, 0.0, None)
+            .unwrap_err()
+            .variable
+            .as_deref(),
+        Some("c")
+    );
+    // A step spanning more wave cells than one call may compute is refused.
+    let v = wave_values(8.1e10, 7850.0, 1.0, 1e5);
+    let mut s = Shaft::initialize(&v, &u, 0.0, None).unwrap();
+    assert!(s.do_step(&u, 0.0, 1e3).is_err());
+}
+
+#[test]
+fn state_round_trips_through_serialization() {
+    let v = wave_values(8.1e10, 7850.0, 1.0, 8.0);
+    let u = vec![held(0.0), held(3.0), held(0.0), held(0.0)];
+    let mut s = Shaft::initialize(&v, &u, 0.0, None).unwrap();
+    s.do_step(&u, 0.0, 1e-4).unwrap();
+    let bytes = postcard::to_stdvec(&s).unwrap();
+    let back: Shaft = postcard::from_bytes(&bytes).unwrap();
+    assert_eq!(back, s);
+}
