@@ -2,6 +2,7 @@
 //! table of variables, and plugs into the FMI layer through the [`Model`] trait. It knows
 //! the physics and the integrator, never the FMI C API.
 pub mod gear_stage;
+pub mod induction_motor;
 pub mod params;
 pub mod shaft;
 

@@ -8,6 +8,7 @@
 //! * `b = backlash/2` \[m\], the half gap of the dead zone (seed 003, eq. 3).
 pub mod backlash;
 pub mod harmonics;
+pub mod induction_machine;
 pub mod mesh_force;
 pub mod stiffness;
 pub mod transmission_error;

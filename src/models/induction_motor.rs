@@ -1,0 +1,380 @@
+//! `InductionMotor`: a squirrel-cage induction machine on a stiff grid, inertia-type: it takes
+//! the load torque at its flange and gives angle, speed and acceleration.
+//!
+//! Electrical part: the fifth-order dq model of [`crate::physics::induction_machine`] in the
+//! synchronous frame, line voltage `V = voltageScale * V_rated` (soft starter), supply
+//! frequency `f = frequencyScale * f_rated` (VFD). Mechanics: `J w_m' = T_e + flange.tau`.
+//! States `[psi_qs, psi_ds, psi_qr, psi_dr, w_m, phi]`, integrated by the shared DOPRI5.
+//! A start from rest with zero flux shows the switching-on transient with its
+//! supply-frequency torque pulsation (seed 000, Fig. 2).
+//!
+//! Default machine: the 500 hp, 2300 V, 4-pole, 60 Hz machine of Krause, Wasynczuk and
+//! Sudhoff, *Analysis of Electric Machinery and Drive Systems* (2nd ed., 2002), Ch. 6
+//! (induction machine parameter table: `r_s = 0.262`, `X_ls = X'_lr = 1.206`, `X_M = 54.02`,
+//! `r'_r = 0.187` ohm at 60 Hz, `J = 11.06 kg m2`, base torque 1.98e3 N.m).
+use super::params;
+use super::{table, InputSignal, Kind, Model, ModelError, Variable};
+use crate::integrator::{Integrator, System, MAX_INDICATORS};
+use crate::physics::induction_machine::Machine;
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// Most `maxStep` intervals one doStep may span (bounds the work of a call).
+pub const MAX_STEPS_PER_CALL: f64 = 1e7;
+
+/// Value references. Row `vr` of [`InductionMotor::variables`].
+pub mod vr {
+    pub const TAU: u32 = 0;
+    pub const VOLTAGE_SCALE: u32 = 1;
+    pub const FREQUENCY_SCALE: u32 = 2;
+    pub const PHI: u32 = 3;
+    pub const W: u32 = 4;
+    pub const A: u32 = 5;
+    pub const TAU_EL: u32 = 6;
+    pub const I_S: u32 = 7;
+    pub const SLIP: u32 = 8;
+    pub const RS: u32 = 9;
+    pub const RR: u32 = 10;
+    pub const LS_SIGMA: u32 = 11;
+    pub const LR_SIGMA: u32 = 12;
+    pub const LM: u32 = 13;
+    pub const POLE_PAIRS: u32 = 14;
+    pub const V_RATED: u32 = 15;
+    pub const F_RATED: u32 = 16;
+    pub const J: u32 = 17;
+    pub const PHI_START: u32 = 18;
+    pub const W_START: u32 = 19;
+    pub const RTOL: u32 = 20;
+    pub const MAX_STEP: u32 = 21;
+    pub const COUNT: u32 = 22;
+}
+
+/// Krause's 500 hp machine; inductances from the 60 Hz reactances, `L = X/(2 pi 60)`.
+pub mod defaults {
+    const W60: f64 = std::f64::consts::TAU * 60.0;
+    pub const RS: f64 = 0.262;
+    pub const RR: f64 = 0.187;
+    pub const LS_SIGMA: f64 = 1.206 / W60;
+    pub const LR_SIGMA: f64 = 1.206 / W60;
+    pub const LM: f64 = 54.02 / W60;
+    pub const POLE_PAIRS: f64 = 2.0;
+    pub const V_RATED: f64 = 2300.0;
+    pub const F_RATED: f64 = 60.0;
+    pub const J: f64 = 11.06;
+    /// Krause's base torque `T_b = P_b / w_b,mech` = 500 hp at 1800 rpm.
+    pub const TORQUE_BASE: f64 = 1.98e3;
+}
+
+const N: usize = 6;
+type State = SVector<f64, N>;
+const W_M: usize = 4;
+const PHI: usize = 5;
+
+const TORQUE_IN: &[u32] = &[vr::TAU];
+const FREQUENCY_IN: &[u32] = &[vr::FREQUENCY_SCALE];
+
+static TABLE: [Variable; vr::COUNT as usize] = {
+    use table::{input, input_start, output, parameter};
+    use Kind::*;
+    table::join(&[&[
+        input(
+            "flange.tau",
+            "N.m",
+            "torque the outside (load) applies to the rotor",
+        ),
+        input_start(
+            "voltageScale",
+            1.0,
+            "1",
+            "supply voltage / V_rated (soft starter), >= 0",
+        ),
+        input_start(
+            "frequencyScale",
+            1.0,
+            "1",
+            "supply frequency / f_rated (VFD), > 0",
+        ),
+        output("flange.phi", Real, "rad", "rotor angle", &[]),
+        output("flange.w", Real, "rad/s", "rotor speed", &[]),
+        output("flange.a", Real, "rad/s2", "rotor acceleration", TORQUE_IN),
+        output(
+            "tau_el",
+            Real,
+            "N.m",
+            "air-gap (electromagnetic) torque",
+            &[],
+        ),
+        output(
+            "i_s",
+            Real,
+            "A",
+            "stator current amplitude (peak phase current)",
+            &[],
+        ),
+        output("slip", Real, "1", "(w_sync - w)/w_sync", FREQUENCY_IN),
+        parameter("Rs", Real, defaults::RS, "Ohm", "stator resistance"),
+        parameter(
+            "Rr",
+            Real,
+            defaults::RR,
+            "Ohm",
+            "rotor resistance referred to the stator",
+        ),
+        parameter(
+            "Ls_sigma",
+            Real,
+            defaults::LS_SIGMA,
+            "H",
+            "stator leakage inductance",
+        ),
+        parameter(
+            "Lr_sigma",
+            Real,
+            defaults::LR_SIGMA,
+            "H",
+            "rotor leakage inductance referred to the stator",
+        ),
+        parameter("Lm", Real, defaults::LM, "H", "magnetizing inductance"),
+        parameter("polePairs", Integer, defaults::POLE_PAIRS, "", "pole pairs"),
+        parameter(
+            "V_rated",
+            Real,
+            defaults::V_RATED,
+            "V",
+            "rated line-to-line voltage (RMS)",
+        ),
+        parameter(
+            "f_rated",
+            Real,
+            defaults::F_RATED,
+            "Hz",
+            "rated supply frequency",
+        ),
+        parameter("J", Real, defaults::J, "kg.m2", "rotor inertia"),
+        parameter("phi_start", Real, 0.0, "rad", "initial rotor angle"),
+        parameter(
+            "w_start",
+            Real,
+            0.0,
+            "rad/s",
+            "initial rotor speed (fluxes start at 0: switching on)",
+        ),
+        parameter("rtol", Real, 1e-8, "1", "solver relative tolerance"),
+        parameter("maxStep", Real, 1e-3, "s", "largest internal solver step"),
+    ]])
+};
+
+/// Parameters and current inputs: the ODE system.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Drive {
+    m: Machine,
+    j: f64,
+    /// `sqrt(2/3) V_rated`: q-axis stator voltage at voltageScale 1 \[V\].
+    v_q: f64,
+    /// `2 pi f_rated` \[rad/s\].
+    w_rated: f64,
+    inputs: [InputSignal; 3],
+}
+
+/// Everything derived from `(t, y)`.
+struct Eval {
+    torque: f64,
+    i_s: f64,
+    accel: f64,
+}
+
+impl Drive {
+    fn psi(y: &State) -> [f64; 4] {
+        [y[0], y[1], y[2], y[3]]
+    }
+
+    fn eval(&self, t: f64, y: &State) -> (Eval, [f64; 4]) {
+        let psi = Self::psi(y);
+        let i = self.m.currents(&psi);
+        let torque = self.m.torque(&psi, &i);
+        let accel = (torque + self.inputs[0].at(t)) / self.j;
+        let v = (self.v_q * self.inputs[1].at(t), 0.0);
+        let w_e = self.w_rated * self.inputs[2].at(t);
+        let rates = self.m.flux_rates(&psi, &i, v, w_e, self.m.p * y[W_M]);
+        let i_s = i[0].hypot(i[1]);
+        (Eval { torque, i_s, accel }, rates)
+    }
+
+    /// Synchronous mechanical speed at `t` \[rad/s\].
+    fn w_sync(&self, t: f64) -> f64 {
+        self.w_rated * self.inputs[2].at(t) / self.m.p
+    }
+}
+
+impl System<N> for Drive {
+    type Mode = ();
+
+    fn rhs(&self, _mode: &(), t: f64, y: &State) -> State {
+        let (e, r) = self.eval(t, y);
+        State::from([r[0], r[1], r[2], r[3], e.accel, y[W_M]])
+    }
+
+    fn indicators(&self, _: &(), _: f64, _: &State, _: &mut [f64; MAX_INDICATORS]) -> usize {
+        0
+    }
+
+    fn on_event(&self, _: &(), _: usize, _: f64, _: &mut State) {}
+}
+
+/// The InductionMotor FMU model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InductionMotor {
+    sys: Drive,
+    integ: Integrator<N, ()>,
+    t: f64,
+}
+
+fn check_inputs(inputs: &[InputSignal], t: f64) -> Result<(), ModelError> {
+    params::finite_inputs(&TABLE, inputs)?;
+    if inputs[1].at(t) < 0.0 {
+        return Err(ModelError::var(
+            "voltageScale",
+            format!("must be >= 0, got {}", inputs[1].at(t)),
+        ));
+    }
+    if inputs[2].at(t) <= 0.0 {
+        return Err(ModelError::var(
+            "frequencyScale",
+            format!("must be > 0, got {}", inputs[2].at(t)),
+        ));
+    }
+    Ok(())
+}
+
+impl InductionMotor {
+    fn with_inputs(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Drive> {
+        if InputSignal::all_same(&inputs[..3], &self.sys.inputs) {
+            std::borrow::Cow::Borrowed(&self.sys)
+        } else {
+            let mut sys = self.sys.clone();
+            sys.inputs = [inputs[0], inputs[1], inputs[2]];
+            std::borrow::Cow::Owned(sys)
+        }
+    }
+}
+
+impl Model for InductionMotor {
+    const NAME: &'static str = "InductionMotor";
+    const GUID: &'static str = "{3c9a5e21-8f4b-4d7c-a2e6-5b1d0f9c8a03}";
+    const DESCRIPTION: &'static str =
+        "Squirrel-cage induction motor on a stiff grid: fifth-order dq model with rotor inertia";
+
+    fn variables() -> &'static [Variable] {
+        &TABLE
+    }
+
+    fn initialize(
+        values: &[f64],
+        inputs: &[InputSignal],
+        t0: f64,
+        _tolerance: Option<f64>,
+    ) -> Result<Self, ModelError> {
+        let pos = |v| params::positive(&TABLE, values, v);
+        let m = Machine {
+            rs: pos(vr::RS)?,
+            rr: pos(vr::RR)?,
+            lls: pos(vr::LS_SIGMA)?,
+            llr: pos(vr::LR_SIGMA)?,
+            lm: pos(vr::LM)?,
+            p: params::in_range(&TABLE, values, vr::POLE_PAIRS, 1.0, 64.0)?,
+        };
+        let v_rated = pos(vr::V_RATED)?;
+        let f_rated = pos(vr::F_RATED)?;
+        let j = pos(vr::J)?;
+        let phi0 = params::finite(&TABLE, values, vr::PHI_START)?;
+        let w0 = params::finite(&TABLE, values, vr::W_START)?;
+        let rtol = params::in_range(&TABLE, values, vr::RTOL, 1e-14, 0.1)?;
+        let max_step = pos(vr::MAX_STEP)?;
+        check_inputs(inputs, t0)?;
+        let sys = Drive {
+            m,
+            j,
+            v_q: (2.0f64 / 3.0).sqrt() * v_rated,
+            w_rated: TAU * f_rated,
+            inputs: [inputs[0], inputs[1], inputs[2]],
+        };
+        // Error scales: flux V/w_e, speed w_sync, angle 1 rad.
+        let psi_n = sys.v_q / sys.w_rated;
+        let w_n = sys.w_rated / m.p;
+        let nominal = State::from([psi_n, psi_n, psi_n, psi_n, w_n, 1.0]);
+        let y = State::from([0.0, 0.0, 0.0, 0.0, w0, phi0]);
+        let integ = Integrator::new(
+            &sys,
+            t0,
+            y,
+            (),
+            State::repeat(rtol),
+            nominal * rtol,
+            max_step,
+        );
+        Ok(InductionMotor { sys, integ, t: t0 })
+    }
+
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+        check_inputs(inputs, t)?;
+        if h / self.integ.max_step > MAX_STEPS_PER_CALL {
+            return Err(ModelError::msg(format!(
+                "a communication step of {h} s is more than {MAX_STEPS_PER_CALL:e} times maxStep = {} s: take shorter steps or raise maxStep",
+                self.integ.max_step
+            )));
+        }
+        let u = [inputs[0], inputs[1], inputs[2]];
+        let changed = !InputSignal::all_same(&u, &self.sys.inputs);
+        if changed {
+            self.sys.inputs = u;
+            self.integ.rollback(&self.sys, self.t);
+        }
+        let target = t + h;
+        self.integ
+            .advance(&self.sys, target, changed)
+            .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
+        self.t = target;
+        Ok(())
+    }
+
+    fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
+        let sys = self.with_inputs(inputs);
+        let (y, _) = self.integ.state_at(self.t);
+        let (e, _) = sys.eval(self.t, &y);
+        match v {
+            vr::PHI => y[PHI],
+            vr::W => y[W_M],
+            vr::A => e.accel,
+            vr::TAU_EL => e.torque,
+            vr::I_S => e.i_s,
+            vr::SLIP => {
+                let ws = sys.w_sync(self.t);
+                (ws - y[W_M]) / ws
+            }
+            _ => f64::NAN,
+        }
+    }
+
+    fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {
+        if order != 1 {
+            return None;
+        }
+        let sys = self.with_inputs(inputs);
+        let (y, _) = self.integ.state_at(self.t);
+        let (e, _) = sys.eval(self.t, &y);
+        match v {
+            vr::PHI => Some(y[W_M]),
+            vr::W => Some(e.accel),
+            _ => None,
+        }
+    }
+}
+
+/// `values[vr]` of the defaults (for tests and examples).
+pub fn default_values() -> Vec<f64> {
+    TABLE.iter().map(|v| v.start.unwrap_or(0.0)).collect()
+}
+
+#[cfg(test)]
+mod tests;
