@@ -54,7 +54,7 @@ fn parse(xml: &str) -> Parsed {
                         attrs: a,
                         ..Default::default()
                     }),
-                    "Real" | "Integer" | "Boolean" if section == "ModelVariables" => {
+                    "Real" | "Integer" | "Boolean" | "String" if section == "ModelVariables" => {
                         let v = p.vars.last_mut().unwrap();
                         v.elem = name;
                         v.elem_attrs = a;
@@ -121,6 +121,7 @@ fn check_model<M: Model>() {
             Kind::Real => ("Real", v.start.map(real)),
             Kind::Integer => ("Integer", v.start.map(|s| (s as i64).to_string())),
             Kind::Boolean => ("Boolean", v.start.map(|s| (s != 0.0).to_string())),
+            Kind::String => ("String", Some(v.start_text.to_string())),
         };
         assert_eq!(x.elem, elem, "{}", v.name);
         assert_eq!(
@@ -210,4 +211,88 @@ fn gear_stage_xml_matches_the_variable_table() {
     ] {
         assert!(names.contains(&required), "{required}");
     }
+}
+
+fn has_all(names: &[&str], required: &[&str]) {
+    for r in required {
+        assert!(names.contains(r), "{r}");
+    }
+}
+
+#[test]
+fn shaft_xml_matches_the_variable_table() {
+    use gearfmu::models::shaft::Shaft;
+    check_model::<Shaft>();
+    let names: Vec<&str> = Shaft::variables().iter().map(|v| v.name).collect();
+    has_all(
+        &names,
+        &[
+            "flange_a.phi",
+            "flange_a.w",
+            "flange_b.phi",
+            "flange_b.w",
+            "flange_a.tau",
+            "flange_b.tau",
+            "twist",
+            "tau_mid",
+            "energy.stored",
+            "energy.dissipated",
+            "shaftModel",
+            "G",
+            "rho",
+            "length",
+            "d_outer",
+            "d_inner",
+        ],
+    );
+}
+
+#[test]
+fn induction_motor_xml_matches_the_variable_table() {
+    use gearfmu::models::induction_motor::InductionMotor;
+    check_model::<InductionMotor>();
+    let names: Vec<&str> = InductionMotor::variables().iter().map(|v| v.name).collect();
+    has_all(
+        &names,
+        &[
+            "flange.tau",
+            "voltageScale",
+            "frequencyScale",
+            "flange.phi",
+            "flange.w",
+            "flange.a",
+            "tau_el",
+            "i_s",
+            "slip",
+            "Rs",
+            "Rr",
+            "Ls_sigma",
+            "Lr_sigma",
+            "Lm",
+            "polePairs",
+            "V_rated",
+            "f_rated",
+            "J",
+        ],
+    );
+}
+
+#[test]
+fn load_xml_matches_the_variable_table() {
+    use gearfmu::models::load::Load;
+    check_model::<Load>();
+    let names: Vec<&str> = Load::variables().iter().map(|v| v.name).collect();
+    has_all(
+        &names,
+        &[
+            "flange.tau",
+            "tau_ext",
+            "flange.phi",
+            "flange.w",
+            "flange.a",
+            "tau_load",
+            "law",
+            "table.file",
+        ],
+    );
 }

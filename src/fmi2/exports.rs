@@ -346,18 +346,14 @@ pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2String,
+    value: *mut fmi2String,
 ) -> fmi2Status {
-    guard(c, "fmi2GetString", |_| {
-        if nvr == 0 {
-            return Ok(fmi2OK);
-        }
-        // SAFETY: `vr` holds `nvr` elements (FMI contract).
-        let vr = unsafe { slice(vr, nvr, "vr")? };
-        Err(format!(
-            "fmi2GetString: the model has no String variables (vr {})",
-            vr[0]
-        ))
+    guard(c, "fmi2GetString", |inst| {
+        // SAFETY: `vr` holds `nvr` elements and `value` room for `nvr` (FMI contract).
+        let (vr, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        let strings = inst.get_string(vr)?;
+        out.copy_from_slice(&strings);
+        Ok(fmi2OK)
     })
 }
 
@@ -366,18 +362,19 @@ pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2String,
+    value: *const fmi2String,
 ) -> fmi2Status {
-    guard(c, "fmi2SetString", |_| {
-        if nvr == 0 {
-            return Ok(fmi2OK);
+    guard(c, "fmi2SetString", |inst| {
+        // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract).
+        let (vr, value) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        let mut texts = Vec::with_capacity(nvr);
+        for (&r, &p) in vr.iter().zip(value) {
+            // SAFETY: each value is NULL or a NUL-terminated string (FMI contract).
+            let t = unsafe { string(p) }
+                .ok_or_else(|| format!("fmi2SetString: value for vr {r} is NULL"))?;
+            texts.push(t);
         }
-        // SAFETY: `vr` holds `nvr` elements (FMI contract).
-        let vr = unsafe { slice(vr, nvr, "vr")? };
-        Err(format!(
-            "fmi2SetString: the model has no String variables (vr {})",
-            vr[0]
-        ))
+        ok(inst.set_string(vr, &texts))
     })
 }
 

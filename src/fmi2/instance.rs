@@ -43,6 +43,9 @@ pub trait FmuInstance {
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> CallResult;
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> CallResult;
     fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> CallResult;
+    /// String values, valid until the next call on this instance.
+    fn get_string(&mut self, vr: &[u32]) -> Result<Vec<*const std::os::raw::c_char>, String>;
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> CallResult;
     fn set_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> CallResult;
     fn get_output_derivatives(&self, vr: &[u32], order: &[i32], out: &mut [f64]) -> CallResult;
     fn do_step(&mut self, t: f64, h: f64) -> CallResult;
@@ -60,6 +63,8 @@ struct Core<M: Model> {
     phase: Phase,
     /// Parameter values by value reference (outputs unused).
     values: Vec<f64>,
+    /// String parameter values by value reference (empty for other rows).
+    strings: Vec<String>,
     /// Input signals, in table order of the inputs.
     inputs: Vec<InputSignal>,
     model: Option<M>,
@@ -72,6 +77,8 @@ struct Core<M: Model> {
 pub struct Instance<M: Model> {
     logger: Logger,
     core: Core<M>,
+    /// The strings the last fmi2GetString returned (kept alive until the next call).
+    string_out: Vec<std::ffi::CString>,
     /// Input slot of each value reference, if it is an input.
     input_slot: Vec<Option<usize>>,
 }
@@ -79,6 +86,7 @@ pub struct Instance<M: Model> {
 fn fresh_core<M: Model>() -> Core<M> {
     let vars = M::variables();
     let values = vars.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+    let strings = vars.iter().map(|v| v.start_text.to_string()).collect();
     let inputs = vars
         .iter()
         .filter(|v| v.causality == Causality::Input)
@@ -90,6 +98,7 @@ fn fresh_core<M: Model>() -> Core<M> {
     Core {
         phase: Phase::Instantiated,
         values,
+        strings,
         inputs,
         model: None,
         start_time: 0.0,
@@ -107,6 +116,7 @@ fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
         .filter(|v| v.causality == Causality::Input)
         .count();
     if core.values.len() != M::variables().len()
+        || core.strings.len() != M::variables().len()
         || core.inputs.len() != n_inputs
         || (core.phase == Phase::StepMode && core.model.is_none())
     {
@@ -130,6 +140,7 @@ impl<M: Model> Instance<M> {
         Instance {
             logger,
             core: fresh_core::<M>(),
+            string_out: Vec::new(),
             input_slot,
         }
     }
@@ -170,8 +181,14 @@ impl<M: Model> Instance<M> {
             (Some(m), _) => Ok(std::borrow::Cow::Borrowed(m)),
             (None, Phase::InitializationMode) => {
                 let c = &self.core;
-                let m = M::initialize(&c.values, &c.inputs, c.start_time, c.tolerance)
-                    .map_err(|e| e.to_string())?;
+                let m = M::initialize_with_strings(
+                    &c.values,
+                    &c.strings,
+                    &c.inputs,
+                    c.start_time,
+                    c.tolerance,
+                )
+                .map_err(|e| e.to_string())?;
                 Ok(std::borrow::Cow::Owned(m))
             }
             _ => Err("outputs are not available before initialization".into()),
@@ -325,8 +342,9 @@ impl<M: Model> FmuInstance for Instance<M> {
     fn exit_initialization_mode(&mut self) -> CallResult {
         self.require(&[Phase::InitializationMode], "fmi2ExitInitializationMode")?;
         let c = &mut self.core;
-        let m = M::initialize(&c.values, &c.inputs, c.start_time, c.tolerance)
-            .map_err(|e| format!("fmi2ExitInitializationMode: invalid parameter {e}"))?;
+        let m =
+            M::initialize_with_strings(&c.values, &c.strings, &c.inputs, c.start_time, c.tolerance)
+                .map_err(|e| format!("fmi2ExitInitializationMode: invalid parameter {e}"))?;
         c.model = Some(m);
         c.time = c.start_time;
         c.phase = Phase::StepMode;
@@ -388,6 +406,54 @@ impl<M: Model> FmuInstance for Instance<M> {
     fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> CallResult {
         let v: Vec<f64> = values.iter().map(|&x| (x != 0) as i32 as f64).collect();
         self.set_values(vr, &v, &[Kind::Boolean], "fmi2SetBoolean")
+    }
+
+    fn get_string(&mut self, vr: &[u32]) -> Result<Vec<*const std::os::raw::c_char>, String> {
+        let api = "fmi2GetString";
+        self.require(
+            &[
+                Phase::InitializationMode,
+                Phase::StepMode,
+                Phase::Terminated,
+                Phase::Error,
+            ],
+            api,
+        )?;
+        let mut out = Vec::with_capacity(vr.len());
+        for &r in vr {
+            let v = self.var(r)?;
+            Self::check_kind(v, &[Kind::String], api)?;
+            // Strings set through fmi2SetString contain no NUL (checked there).
+            out.push(
+                std::ffi::CString::new(self.core.strings[r as usize].clone()).unwrap_or_default(),
+            );
+        }
+        self.string_out = out;
+        Ok(self.string_out.iter().map(|c| c.as_ptr()).collect())
+    }
+
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> CallResult {
+        let api = "fmi2SetString";
+        self.require(
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepMode,
+            ],
+            api,
+        )?;
+        for (&r, x) in vr.iter().zip(values) {
+            let v = self.var(r)?;
+            Self::check_kind(v, &[Kind::String], api)?;
+            if v.variability == Variability::Fixed && self.core.phase == Phase::StepMode {
+                return Err(format!(
+                    "{api}: '{}' is a fixed parameter and cannot be set after initialization",
+                    v.name
+                ));
+            }
+            self.core.strings[r as usize] = x.clone();
+        }
+        Ok(())
     }
 
     fn set_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> CallResult {

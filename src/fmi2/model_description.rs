@@ -6,20 +6,31 @@ use crate::models::{Causality, Kind, Model, Variability};
 use quick_xml::escape::escape;
 use std::fmt::Write;
 
-/// Units used by the models, with their SI base-unit exponents `(kg, m, s, rad)`.
-pub const UNITS: &[(&str, [i32; 4])] = &[
-    ("N.m", [1, 2, -2, 0]),
-    ("rad", [0, 0, 0, 1]),
-    ("rad/s", [0, 0, -1, 1]),
-    ("rad/s2", [0, 0, -2, 1]),
-    ("m", [0, 1, 0, 0]),
-    ("N", [1, 1, -2, 0]),
-    ("N/m", [1, 0, -2, 0]),
-    ("N.s/m", [1, 0, -1, 0]),
-    ("J", [1, 2, -2, 0]),
-    ("kg.m2", [1, 2, 0, 0]),
-    ("s", [0, 0, 1, 0]),
-    ("1", [0, 0, 0, 0]),
+/// Units used by the models, with their SI base-unit exponents `(kg, m, s, A, rad)`.
+pub const UNITS: &[(&str, [i32; 5])] = &[
+    ("N.m", [1, 2, -2, 0, 0]),
+    ("rad", [0, 0, 0, 0, 1]),
+    ("rad/s", [0, 0, -1, 0, 1]),
+    ("rad/s2", [0, 0, -2, 0, 1]),
+    ("m", [0, 1, 0, 0, 0]),
+    ("N", [1, 1, -2, 0, 0]),
+    ("N/m", [1, 0, -2, 0, 0]),
+    ("N.s/m", [1, 0, -1, 0, 0]),
+    ("J", [1, 2, -2, 0, 0]),
+    ("kg.m2", [1, 2, 0, 0, 0]),
+    ("s", [0, 0, 1, 0, 0]),
+    ("1", [0, 0, 0, 0, 0]),
+    ("N.m/rad", [1, 2, -2, 0, -1]),
+    ("N.m.s/rad", [1, 2, -1, 0, -1]),
+    ("N.m.s2/rad2", [1, 2, 0, 0, -2]),
+    ("N.m/s", [1, 2, -3, 0, 0]),
+    ("Pa", [1, -1, -2, 0, 0]),
+    ("kg/m3", [1, -3, 0, 0, 0]),
+    ("Ohm", [1, 2, -3, -2, 0]),
+    ("H", [1, 2, -2, -2, 0]),
+    ("V", [1, 2, -3, -1, 0]),
+    ("A", [0, 0, 0, 1, 0]),
+    ("Hz", [0, 0, -1, 0, 0]),
 ];
 
 /// `xs:double` text that round-trips exactly.
@@ -64,12 +75,12 @@ pub fn model_description<M: Model>() -> String {
         attr(&mut s, k, v);
     }
     s.push_str("/>\n  <UnitDefinitions>\n");
-    for (name, [kg, m, sec, rad]) in UNITS
+    for (name, [kg, m, sec, amp, rad]) in UNITS
         .iter()
         .filter(|(u, _)| vars.iter().any(|v| v.unit == *u))
     {
         let _ = write!(s, "    <Unit name=\"{}\"><BaseUnit", escape(*name));
-        for (k, e) in [("kg", kg), ("m", m), ("s", sec), ("rad", rad)] {
+        for (k, e) in [("kg", kg), ("m", m), ("s", sec), ("A", amp), ("rad", rad)] {
             if *e != 0 {
                 let _ = write!(s, " {k}=\"{e}\"");
             }
@@ -104,7 +115,13 @@ pub fn model_description<M: Model>() -> String {
             Kind::Real => real(x),
             Kind::Integer => format!("{}", x as i64),
             Kind::Boolean => (if x != 0.0 { "true" } else { "false" }).to_string(),
+            Kind::String => String::new(),
         });
+        let start = if v.kind == Kind::String {
+            Some(v.start_text.to_string())
+        } else {
+            start
+        };
         match v.kind {
             Kind::Real => {
                 s.push_str("Real");
@@ -123,6 +140,7 @@ pub fn model_description<M: Model>() -> String {
                 }
             }
             Kind::Boolean => s.push_str("Boolean"),
+            Kind::String => s.push_str("String"),
         }
         if let Some(st) = start {
             attr(&mut s, "start", &st);

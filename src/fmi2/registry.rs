@@ -5,6 +5,9 @@ use super::instance::{FmuInstance, Instance};
 use super::logger::Logger;
 use super::model_description::model_description;
 use crate::models::gear_stage::GearStage;
+use crate::models::induction_motor::InductionMotor;
+use crate::models::load::Load;
+use crate::models::shaft::Shaft;
 use crate::models::Model;
 
 /// One model as the FMI layer sees it.
@@ -28,7 +31,12 @@ const fn entry<M: Model>() -> Entry {
 }
 
 /// Every model.
-pub const MODELS: &[Entry] = &[entry::<GearStage>()];
+pub const MODELS: &[Entry] = &[
+    entry::<GearStage>(),
+    entry::<Shaft>(),
+    entry::<InductionMotor>(),
+    entry::<Load>(),
+];
 
 /// A new instance of the model with this GUID; the logger back if there is none.
 pub fn instantiate(guid: &str, logger: Logger) -> Result<Box<dyn FmuInstance>, Logger> {

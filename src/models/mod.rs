@@ -3,6 +3,7 @@
 //! the physics and the integrator, never the FMI C API.
 pub mod gear_stage;
 pub mod induction_motor;
+pub mod load;
 pub mod params;
 pub mod shaft;
 
@@ -14,6 +15,8 @@ pub enum Kind {
     Real,
     Integer,
     Boolean,
+    /// Text; only as a parameter (value in the instance's string table, not in `values`).
+    String,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -43,8 +46,10 @@ pub struct Variable {
     pub kind: Kind,
     pub causality: Causality,
     pub variability: Variability,
-    /// Start value (parameters and inputs); Booleans as 0/1.
+    /// Start value (parameters and inputs); Booleans as 0/1. None for Strings.
     pub start: Option<f64>,
+    /// Start value of a String parameter ("" for other kinds).
+    pub start_text: &'static str,
     pub unit: &'static str,
     pub description: &'static str,
     /// For outputs: the inputs (value references) it depends on directly.
@@ -162,6 +167,19 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         t0: f64,
         tolerance: Option<f64>,
     ) -> Result<Self, ModelError>;
+
+    /// [`Model::initialize`] for models with String parameters: `strings[vr]` holds their
+    /// values (empty for the other rows). The FMI layer calls this one; the default ignores
+    /// the strings.
+    fn initialize_with_strings(
+        values: &[f64],
+        _strings: &[String],
+        inputs: &[InputSignal],
+        t0: f64,
+        tolerance: Option<f64>,
+    ) -> Result<Self, ModelError> {
+        Self::initialize(values, inputs, t0, tolerance)
+    }
 
     /// Advances from `t` to `t + h` with the given inputs.
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError>;

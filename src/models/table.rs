@@ -21,6 +21,7 @@ const fn row(
         start,
         unit,
         description,
+        start_text: "",
         depends_on: &[],
         choices: &[],
     }
@@ -93,6 +94,25 @@ pub const fn parameter(
         unit,
         description,
     )
+}
+
+/// A fixed String parameter with start value `start`.
+pub const fn text_parameter(
+    name: &'static str,
+    start: &'static str,
+    description: &'static str,
+) -> Variable {
+    let mut v = row(
+        name,
+        Kind::String,
+        Causality::Parameter,
+        Variability::Fixed,
+        None,
+        "",
+        description,
+    );
+    v.start_text = start;
+    v
 }
 
 /// An Integer parameter that selects one of `choices` (listed in the description by

@@ -9,6 +9,7 @@
 pub mod backlash;
 pub mod harmonics;
 pub mod induction_machine;
+pub mod load_law;
 pub mod mesh_force;
 pub mod stiffness;
 pub mod transmission_error;

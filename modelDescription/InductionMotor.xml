@@ -1,0 +1,133 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="InductionMotor" guid="{3c9a5e21-8f4b-4d7c-a2e6-5b1d0f9c8a03}" description="Squirrel-cage induction motor on a stiff grid: fifth-order dq model with rotor inertia" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="InductionMotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="Ohm"><BaseUnit kg="1" m="2" s="-3" A="-2"/></Unit>
+    <Unit name="H"><BaseUnit kg="1" m="2" s="-2" A="-2"/></Unit>
+    <Unit name="V"><BaseUnit kg="1" m="2" s="-3" A="-1"/></Unit>
+    <Unit name="A"><BaseUnit A="1"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
+    <Category name="logStatusWarning" description="messages returned with fmi2Warning"/>
+    <Category name="logStatusError" description="messages returned with fmi2Error or fmi2Fatal"/>
+    <Category name="logAll" description="every FMI call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="flange.tau" valueReference="0" description="torque the outside (load) applies to the rotor" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="voltageScale" valueReference="1" description="supply voltage / V_rated (soft starter), &gt;= 0" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="frequencyScale" valueReference="2" description="supply frequency / f_rated (VFD), &gt; 0" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="flange.phi" valueReference="3" description="rotor angle" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="flange.w" valueReference="4" description="rotor speed" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="flange.a" valueReference="5" description="rotor acceleration" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="tau_el" valueReference="6" description="air-gap (electromagnetic) torque" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="i_s" valueReference="7" description="stator current amplitude (peak phase current)" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="slip" valueReference="8" description="(w_sync - w)/w_sync" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="Rs" valueReference="9" description="stator resistance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" start="0.262"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="Rr" valueReference="10" description="rotor resistance referred to the stator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" start="0.187"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="Ls_sigma" valueReference="11" description="stator leakage inductance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="H" start="0.0031990143561470966"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="Lr_sigma" valueReference="12" description="rotor leakage inductance referred to the stator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="H" start="0.0031990143561470966"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="Lm" valueReference="13" description="magnetizing inductance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="H" start="0.14329250043040312"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="polePairs" valueReference="14" description="pole pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="V_rated" valueReference="15" description="rated line-to-line voltage (RMS)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" start="2300.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="f_rated" valueReference="16" description="rated supply frequency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="60.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="J" valueReference="17" description="rotor inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="11.06"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="phi_start" valueReference="18" description="initial rotor angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="w_start" valueReference="19" description="initial rotor speed (fluxes start at 0: switching on)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="rtol" valueReference="20" description="solver relative tolerance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-8"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="maxStep" valueReference="21" description="largest internal solver step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies="3" dependenciesKind="dependent"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

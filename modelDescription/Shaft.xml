@@ -1,0 +1,124 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Shaft" guid="{7d4e1f60-2b3a-4c8d-9e5f-1a2b3c4d5e02}" description="Torsional shaft: massless spring-damper or distributed elastic shaft by the wave (d&apos;Alembert) method" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
+    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
+    <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
+    <Category name="logStatusWarning" description="messages returned with fmi2Warning"/>
+    <Category name="logStatusError" description="messages returned with fmi2Error or fmi2Fatal"/>
+    <Category name="logAll" description="every FMI call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="flange_a.phi" valueReference="0" description="angle of end a" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="flange_a.w" valueReference="1" description="speed of end a" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="flange_b.phi" valueReference="2" description="angle of end b" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="flange_b.w" valueReference="3" description="speed of end b" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="flange_a.tau" valueReference="4" description="torque the shaft applies at end a" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="flange_b.tau" valueReference="5" description="torque the shaft applies at end b" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="twist" valueReference="6" description="phi_b - phi_a" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="tau_mid" valueReference="7" description="internal torque at mid-length" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="energy.stored" valueReference="8" description="strain (+ kinetic, model 2) energy of the shaft" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="energy.dissipated" valueReference="9" description="energy dissipated by the damping d" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="energy.input" valueReference="10" description="work done on the shaft at its ends" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="shaftModel" valueReference="11" description="shaft model: 1 massless spring-damper, 2 wave method" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="c" valueReference="12" description="torsional stiffness (model 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="795215.6404399165"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="d" valueReference="13" description="material damping between the ends (seed 000 c_l)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="G" valueReference="14" description="shear modulus (model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="81000000000.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="rho" valueReference="15" description="density (model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="7850.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="length" valueReference="16" description="shaft length (model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="d_outer" valueReference="17" description="outer diameter (model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="d_inner" valueReference="18" description="bore diameter, 0 for a solid shaft (model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="waveCells" valueReference="19" description="cells per travel time of the wave line, 2..100000 (model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="32"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="5" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="6" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="1 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="1 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,317 @@
+//! `Load`: a driven machine, inertia-type: it takes the torque at its flange and gives angle,
+//! speed and acceleration. `J w' = flange.tau + M(t, w) + tau_ext`, with `M` one of the laws
+//! of [`crate::physics::load_law`]; states `[phi, w]` integrated by the shared DOPRI5.
+//!
+//! The table law reads a CSV file `time, torque` named by the String parameter `table.file`
+//! (an absolute path, or relative to the master's working directory), once, at
+//! initialization; the table travels with the FMU state.
+use super::params::{self, param};
+use super::{table, InputSignal, Kind, Model, ModelError, Variable};
+use crate::integrator::{Integrator, System, MAX_INDICATORS};
+use crate::physics::load_law::{parse_table, LoadLaw};
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+/// Most `maxStep` intervals one doStep may span (bounds the work of a call).
+pub const MAX_STEPS_PER_CALL: f64 = 1e7;
+
+/// Value references. Row `vr` of [`Load::variables`].
+pub mod vr {
+    pub const TAU: u32 = 0;
+    pub const TAU_EXT: u32 = 1;
+    pub const PHI: u32 = 2;
+    pub const W: u32 = 3;
+    pub const A: u32 = 4;
+    pub const TAU_LOAD: u32 = 5;
+    pub const LAW: u32 = 6;
+    pub const TAU0: u32 = 7;
+    pub const T_RAMP: u32 = 8;
+    pub const C_FAN: u32 = 9;
+    pub const TABLE_FILE: u32 = 10;
+    pub const J: u32 = 11;
+    pub const PHI_START: u32 = 12;
+    pub const W_START: u32 = 13;
+    pub const RTOL: u32 = 14;
+    pub const MAX_STEP: u32 = 15;
+    pub const COUNT: u32 = 16;
+}
+
+const LAWS: &[(i32, &str)] = &[
+    (1, "constant tau0"),
+    (2, "ramp to the plateau tau0 at t_ramp"),
+    (3, "fan/pump -c_fan*w*|w|"),
+    (4, "table over time from table.file"),
+];
+
+const BOTH_TORQUES: &[u32] = &[vr::TAU, vr::TAU_EXT];
+const EXT: &[u32] = &[vr::TAU_EXT];
+
+static TABLE: [Variable; vr::COUNT as usize] = {
+    use table::{choice, input, output, parameter, text_parameter};
+    use Kind::*;
+    table::join(&[&[
+        input(
+            "flange.tau",
+            "N.m",
+            "torque the outside (drive shaft) applies to the load rotor",
+        ),
+        input(
+            "tau_ext",
+            "N.m",
+            "extra torque on the rotor, added to the law",
+        ),
+        output("flange.phi", Real, "rad", "rotor angle", &[]),
+        output("flange.w", Real, "rad/s", "rotor speed", &[]),
+        output(
+            "flange.a",
+            Real,
+            "rad/s2",
+            "rotor acceleration",
+            BOTH_TORQUES,
+        ),
+        output(
+            "tau_load",
+            Real,
+            "N.m",
+            "torque of the load law plus tau_ext on the rotor",
+            EXT,
+        ),
+        choice("law", 2, LAWS, "load torque law"),
+        parameter(
+            "tau0",
+            Real,
+            -1.4e5,
+            "N.m",
+            "constant torque (law 1), plateau (law 2)",
+        ),
+        parameter(
+            "t_ramp",
+            Real,
+            0.5,
+            "s",
+            "time at which the ramp reaches tau0 (law 2)",
+        ),
+        parameter(
+            "c_fan",
+            Real,
+            1.0,
+            "N.m.s2/rad2",
+            "fan/pump coefficient (law 3)",
+        ),
+        text_parameter("table.file", "", "CSV file of rows 'time, torque' (law 4)"),
+        parameter(
+            "J",
+            Real,
+            500.0,
+            "kg.m2",
+            "rotor inertia of the driven machine",
+        ),
+        parameter("phi_start", Real, 0.0, "rad", "initial angle"),
+        parameter("w_start", Real, 0.0, "rad/s", "initial speed"),
+        parameter("rtol", Real, 1e-8, "1", "solver relative tolerance"),
+        parameter("maxStep", Real, 1e-3, "s", "largest internal solver step"),
+    ]])
+};
+
+/// Parameters and current inputs: the ODE system.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Rotor {
+    law: LoadLaw,
+    j: f64,
+    inputs: [InputSignal; 2],
+}
+
+impl Rotor {
+    fn tau_load(&self, t: f64, w: f64) -> f64 {
+        self.law.torque(t, w) + self.inputs[1].at(t)
+    }
+
+    fn accel(&self, t: f64, w: f64) -> f64 {
+        (self.inputs[0].at(t) + self.tau_load(t, w)) / self.j
+    }
+}
+
+impl System<2> for Rotor {
+    type Mode = ();
+
+    fn rhs(&self, _: &(), t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+        SVector::<f64, 2>::new(y[1], self.accel(t, y[1]))
+    }
+
+    fn indicators(
+        &self,
+        _: &(),
+        _: f64,
+        _: &SVector<f64, 2>,
+        _: &mut [f64; MAX_INDICATORS],
+    ) -> usize {
+        0
+    }
+
+    fn on_event(&self, _: &(), _: usize, _: f64, _: &mut SVector<f64, 2>) {}
+}
+
+/// The Load FMU model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Load {
+    sys: Rotor,
+    integ: Integrator<2, ()>,
+    t: f64,
+}
+
+fn build_law(values: &[f64], strings: &[String]) -> Result<LoadLaw, ModelError> {
+    let law = param(values, vr::LAW) as i32;
+    Ok(match law {
+        1 => LoadLaw::Constant {
+            tau0: params::finite(&TABLE, values, vr::TAU0)?,
+        },
+        2 => LoadLaw::Ramp {
+            tau0: params::finite(&TABLE, values, vr::TAU0)?,
+            t_ramp: params::positive(&TABLE, values, vr::T_RAMP)?,
+        },
+        3 => LoadLaw::Fan {
+            c: params::non_negative(&TABLE, values, vr::C_FAN)?,
+        },
+        4 => {
+            let path = strings
+                .get(vr::TABLE_FILE as usize)
+                .map(String::as_str)
+                .unwrap_or("");
+            if path.is_empty() {
+                return Err(ModelError::var("table.file", "law 4 needs a CSV file name"));
+            }
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| ModelError::var("table.file", format!("cannot read '{path}': {e}")))?;
+            let (t, tau) = parse_table(&text)
+                .map_err(|e| ModelError::var("table.file", format!("'{path}': {e}")))?;
+            LoadLaw::Table { t, tau }
+        }
+        _ => {
+            return Err(ModelError::var(
+                "law",
+                format!("must be 1, 2, 3 or 4, got {law}"),
+            ))
+        }
+    })
+}
+
+impl Load {
+    fn with_inputs(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Rotor> {
+        if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
+            std::borrow::Cow::Borrowed(&self.sys)
+        } else {
+            let mut sys = self.sys.clone();
+            sys.inputs = [inputs[0], inputs[1]];
+            std::borrow::Cow::Owned(sys)
+        }
+    }
+}
+
+impl Model for Load {
+    const NAME: &'static str = "Load";
+    const GUID: &'static str = "{9e2b7c44-1d6f-4a3e-b8c5-7f0a2d1e6b04}";
+    const DESCRIPTION: &'static str =
+        "Driven machine: rotor inertia with a constant, ramp, fan/pump or tabulated load torque";
+
+    fn variables() -> &'static [Variable] {
+        &TABLE
+    }
+
+    fn initialize(
+        values: &[f64],
+        inputs: &[InputSignal],
+        t0: f64,
+        tolerance: Option<f64>,
+    ) -> Result<Self, ModelError> {
+        let strings: Vec<String> = TABLE.iter().map(|v| v.start_text.to_string()).collect();
+        Self::initialize_with_strings(values, &strings, inputs, t0, tolerance)
+    }
+
+    fn initialize_with_strings(
+        values: &[f64],
+        strings: &[String],
+        inputs: &[InputSignal],
+        t0: f64,
+        _tolerance: Option<f64>,
+    ) -> Result<Self, ModelError> {
+        let law = build_law(values, strings)?;
+        let j = params::positive(&TABLE, values, vr::J)?;
+        let phi0 = params::finite(&TABLE, values, vr::PHI_START)?;
+        let w0 = params::finite(&TABLE, values, vr::W_START)?;
+        let rtol = params::in_range(&TABLE, values, vr::RTOL, 1e-14, 0.1)?;
+        let max_step = params::positive(&TABLE, values, vr::MAX_STEP)?;
+        params::finite_inputs(&TABLE, inputs)?;
+        let sys = Rotor {
+            law,
+            j,
+            inputs: [inputs[0], inputs[1]],
+        };
+        let y = SVector::<f64, 2>::new(phi0, w0);
+        let nominal = SVector::<f64, 2>::new(1.0, w0.abs().max(1.0));
+        let integ = Integrator::new(
+            &sys,
+            t0,
+            y,
+            (),
+            SVector::repeat(rtol),
+            nominal * rtol,
+            max_step,
+        );
+        Ok(Load { sys, integ, t: t0 })
+    }
+
+    fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+        params::finite_inputs(&TABLE, inputs)?;
+        if h / self.integ.max_step > MAX_STEPS_PER_CALL {
+            return Err(ModelError::msg(format!(
+                "a communication step of {h} s is more than {MAX_STEPS_PER_CALL:e} times maxStep = {} s: take shorter steps or raise maxStep",
+                self.integ.max_step
+            )));
+        }
+        let u = [inputs[0], inputs[1]];
+        let changed = !InputSignal::all_same(&u, &self.sys.inputs);
+        if changed {
+            self.sys.inputs = u;
+            self.integ.rollback(&self.sys, self.t);
+        }
+        let target = t + h;
+        self.integ
+            .advance(&self.sys, target, changed)
+            .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
+        self.t = target;
+        Ok(())
+    }
+
+    fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
+        let sys = self.with_inputs(inputs);
+        let (y, _) = self.integ.state_at(self.t);
+        match v {
+            vr::PHI => y[0],
+            vr::W => y[1],
+            vr::A => sys.accel(self.t, y[1]),
+            vr::TAU_LOAD => sys.tau_load(self.t, y[1]),
+            _ => f64::NAN,
+        }
+    }
+
+    fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {
+        if order != 1 {
+            return None;
+        }
+        let sys = self.with_inputs(inputs);
+        let (y, _) = self.integ.state_at(self.t);
+        match v {
+            vr::PHI => Some(y[1]),
+            vr::W => Some(sys.accel(self.t, y[1])),
+            _ => None,
+        }
+    }
+}
+
+/// `values[vr]` of the defaults (for tests and examples).
+pub fn default_values() -> Vec<f64> {
+    TABLE.iter().map(|v| v.start.unwrap_or(0.0)).collect()
+}
+
+#[cfg(test)]
+mod tests;
