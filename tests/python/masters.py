@@ -15,7 +15,19 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 # Scenario per FMU of dist/ (an FMU without one fails the matrix test).
-SCENARIOS = {"GearStage": ["seed003_rated", "rect_rattle"]}
+SCENARIOS = {
+    "GearStage": ["seed003_rated", "rect_rattle"],
+    "Shaft": ["shaft_wave", "shaft_massless"],
+    "InductionMotor": ["motor_start"],
+    "Load": ["load_ramp", "load_fan"],
+}
+# Outputs compared across masters, per FMU.
+OUTPUTS = {
+    "GearStage": ["flange_a.phi", "flange_b.phi", "flange_a.w", "flange_b.w", "mesh.delta", "mesh.force", "mesh.k", "energy.stored"],
+    "Shaft": ["flange_a.tau", "flange_b.tau", "tau_mid", "twist", "energy.stored", "energy.input"],
+    "InductionMotor": ["flange.phi", "flange.w", "flange.a", "tau_el", "i_s", "slip"],
+    "Load": ["flange.phi", "flange.w", "flange.a", "tau_load"],
+}
 INPUT_SUFFIX = ".tau"
 
 

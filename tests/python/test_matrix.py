@@ -8,10 +8,9 @@ import sys
 import numpy as np
 import pytest
 from conftest import ROOT
-from masters import MASTERS, SCENARIOS, call_features, call_log, compress_calls, run_fmpy_simulate
+from masters import MASTERS, OUTPUTS, SCENARIOS, call_features, call_log, compress_calls, run_fmpy_simulate
 
 DIST = sorted((ROOT / "dist").glob("*.fmu"))
-OUTPUTS = ["flange_a.phi", "flange_b.phi", "flange_a.w", "flange_b.w", "mesh.delta", "mesh.force", "mesh.k", "energy.stored"]
 TOL = 1e-9
 RESULTS = {}
 
@@ -27,8 +26,10 @@ def write_table():
         "Written by `tests/python/test_matrix.py` (part of `scripts/test`). Each FMU of `dist/` runs its",
         "scenarios in each master (GearStage: `tests/scenarios/seed003_rated.txt`, the seed 003 gear at",
         "rated load with TE and backlash, 0.1 s at a communication step of 1e-4 s; `rect_rattle.txt`,",
-        "rectangular stiffness at 5 % load with rattle and Integer/Boolean parameters); the outputs",
-        f"{', '.join(OUTPUTS)} at every communication point are compared with `fmpy.simulate_fmu`",
+        "rectangular stiffness at 5 % load with rattle and Integer/Boolean parameters; Shaft:",
+        "`shaft_wave.txt`, `shaft_massless.txt`; InductionMotor: `motor_start.txt`; Load: `load_ramp.txt`,",
+        "`load_fan.txt`); the outputs of `OUTPUTS` in `tests/python/masters.py` (GearStage:",
+        f"{', '.join(OUTPUTS['GearStage'])}) at every communication point are compared with `fmpy.simulate_fmu`",
         f"(max |difference| / max |value|, limit {TOL:g}). Call sequences: `out/call-sequences/`.",
         "",
         "| master | FMU | runs | agrees | max rel. difference | notes |",
@@ -52,12 +53,13 @@ CASES = [(fmu, sc) for fmu in DIST for sc in SCENARIOS.get(fmu.stem, [])]
 @pytest.mark.parametrize("master", list(MASTERS))
 def test_master_agrees_with_fmpy(master, fmu, scenario):
     run, note = MASTERS[master]
-    ref = run_fmpy_simulate(str(fmu), scenario, OUTPUTS)
+    outputs = OUTPUTS[fmu.stem]
+    ref = run_fmpy_simulate(str(fmu), scenario, outputs)
     RESULTS[(master, f"{fmu.stem} / {scenario}")] = (False, float("nan"), note)
     with call_log() as calls:
-        got = run(str(fmu), scenario, OUTPUTS)
+        got = run(str(fmu), scenario, outputs)
     assert got.shape == ref.shape, f"{got.shape} vs {ref.shape}"
-    err = max(float(np.max(np.abs(got[:, j] - ref[:, j])) / np.max(np.abs(ref[:, j]))) for j in range(len(OUTPUTS)))
+    err = max(float(np.max(np.abs(got[:, j] - ref[:, j])) / np.max(np.abs(ref[:, j]))) for j in range(len(outputs)))
     seq = compress_calls(calls)
     folder = ROOT / "out" / "call-sequences"
     folder.mkdir(parents=True, exist_ok=True)

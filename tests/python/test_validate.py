@@ -4,9 +4,18 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
+from conftest import ROOT
 from fmpy.validation import validate_fmu
 
 FMPY = str(pathlib.Path(sys.executable).with_name("fmpy"))
+
+
+@pytest.mark.parametrize("fmu", sorted((ROOT / "dist").glob("*.fmu")), ids=lambda p: p.stem)
+def test_every_fmu_passes_fmpy_validate(fmu):
+    assert validate_fmu(str(fmu)) == []
+    out = subprocess.run([FMPY, "validate", str(fmu)], capture_output=True, text=True, check=True)
+    assert "No problems found" in out.stdout
 
 
 def test_fmpy_validate_reports_no_problem(gearstage):
