@@ -117,6 +117,8 @@ static TABLE: [Variable; vr::COUNT as usize] = {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Rotor {
     law: LoadLaw,
+    /// Kinks of the law in time ([`LoadLaw::breakpoints`]): integration stops at each.
+    kinks: Vec<f64>,
     j: f64,
     inputs: [InputSignal; 2],
 }
@@ -129,33 +131,48 @@ impl Rotor {
     fn accel(&self, t: f64, w: f64) -> f64 {
         (self.inputs[0].at(t) + self.tau_load(t, w)) / self.j
     }
+
+    /// Segment of the kinks that `t` is in: the number of kinks `<= t`.
+    fn segment(&self, t: f64) -> usize {
+        self.kinks.partition_point(|&k| k <= t)
+    }
 }
 
+/// Mode: the segment between kinks of the law; its indicator `next kink - t` makes the
+/// integrator stop exactly at each kink instead of stepping across it.
 impl System<2> for Rotor {
-    type Mode = ();
+    type Mode = usize;
 
-    fn rhs(&self, _: &(), t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
+    fn rhs(&self, _: &usize, t: f64, y: &SVector<f64, 2>) -> SVector<f64, 2> {
         SVector::<f64, 2>::new(y[1], self.accel(t, y[1]))
     }
 
     fn indicators(
         &self,
-        _: &(),
-        _: f64,
+        seg: &usize,
+        t: f64,
         _: &SVector<f64, 2>,
-        _: &mut [f64; MAX_INDICATORS],
+        out: &mut [f64; MAX_INDICATORS],
     ) -> usize {
-        0
+        match self.kinks.get(*seg) {
+            Some(&k) => {
+                out[0] = k - t;
+                1
+            }
+            None => 0,
+        }
     }
 
-    fn on_event(&self, _: &(), _: usize, _: f64, _: &mut SVector<f64, 2>) {}
+    fn on_event(&self, _: &usize, _: usize, t: f64, _: &mut SVector<f64, 2>) -> usize {
+        self.segment(t)
+    }
 }
 
 /// The Load FMU model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Load {
     sys: Rotor,
-    integ: Integrator<2, ()>,
+    integ: Integrator<2, usize>,
     t: f64,
 }
 
@@ -242,17 +259,19 @@ impl Model for Load {
         let max_step = params::positive(&TABLE, values, vr::MAX_STEP)?;
         params::finite_inputs(&TABLE, inputs)?;
         let sys = Rotor {
+            kinks: law.breakpoints(),
             law,
             j,
             inputs: [inputs[0], inputs[1]],
         };
         let y = SVector::<f64, 2>::new(phi0, w0);
         let nominal = SVector::<f64, 2>::new(1.0, w0.abs().max(1.0));
+        let seg = sys.segment(t0);
         let integ = Integrator::new(
             &sys,
             t0,
             y,
-            (),
+            seg,
             SVector::repeat(rtol),
             nominal * rtol,
             max_step,

@@ -27,6 +27,15 @@ impl LoadLaw {
         }
     }
 
+    /// Times where `M` has a kink (the ramp's start and end, the table's rows), increasing.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match self {
+            LoadLaw::Ramp { t_ramp, .. } => vec![0.0, *t_ramp],
+            LoadLaw::Table { t, .. } => t.clone(),
+            _ => Vec::new(),
+        }
+    }
+
     /// `dM/dw` \[N.m.s/rad\].
     pub fn d_speed(&self, w: f64) -> f64 {
         match self {

@@ -64,8 +64,6 @@ def test_string_parameter_round_trip_state_and_use(tmp_path):
     hx.set(s, {"law": 4, "J": 2.0})
     s.setString([hx.vr["table.file"]], [str(csv)])
     s.exitInitializationMode()
-    with pytest.raises(FMICallException):
-        s.getString([hx.vr["J"]])  # not a String
     out, t = hx.run(s, 0.0, 5, 0.01, ["tau_load"])
     state = s.getFMUstate()
     later, _ = hx.run(s, t, 10, 0.01, ["tau_load", "flange.w"])
@@ -77,7 +75,9 @@ def test_string_parameter_round_trip_state_and_use(tmp_path):
     assert later[-1, 0] == -50.0
     w_exact = (-50 * 0.1 / 2 + -50 * 0.05) / 2.0  # at t = 0.15 s
     assert abs(later[-1, 1] - w_exact) < 1e-8 * abs(w_exact)
-    s.terminate()
+    with pytest.raises(FMICallException):
+        s.getString([hx.vr["J"]])  # not a String
+    assert "is of type Real" in hx.last_error()
     s.freeInstance()
 
 
