@@ -18,6 +18,20 @@ pub enum Phase {
     Error,
 }
 
+/// States in which values can be read.
+const READABLE: &[Phase] = &[
+    Phase::InitializationMode,
+    Phase::StepMode,
+    Phase::Terminated,
+    Phase::Error,
+];
+/// States in which values can be set.
+const WRITABLE: &[Phase] = &[
+    Phase::Instantiated,
+    Phase::InitializationMode,
+    Phase::StepMode,
+];
+
 /// A call's outcome: the status and, for anything but OK, the message to log.
 pub type CallResult = Result<(), String>;
 
@@ -196,15 +210,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn get_values(&self, vr: &[u32], out: &mut [f64], kinds: &[Kind], api: &str) -> CallResult {
-        self.require(
-            &[
-                Phase::InitializationMode,
-                Phase::StepMode,
-                Phase::Terminated,
-                Phase::Error,
-            ],
-            api,
-        )?;
+        self.require(READABLE, api)?;
         let mut model = None;
         for (i, &r) in vr.iter().enumerate() {
             let v = self.var(r)?;
@@ -229,14 +235,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn set_values(&mut self, vr: &[u32], values: &[f64], kinds: &[Kind], api: &str) -> CallResult {
-        self.require(
-            &[
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepMode,
-            ],
-            api,
-        )?;
+        self.require(WRITABLE, api)?;
         for (&r, &x) in vr.iter().zip(values) {
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
@@ -410,15 +409,7 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn get_string(&mut self, vr: &[u32]) -> Result<Vec<*const std::os::raw::c_char>, String> {
         let api = "fmi2GetString";
-        self.require(
-            &[
-                Phase::InitializationMode,
-                Phase::StepMode,
-                Phase::Terminated,
-                Phase::Error,
-            ],
-            api,
-        )?;
+        self.require(READABLE, api)?;
         let mut out = Vec::with_capacity(vr.len());
         for &r in vr {
             let v = self.var(r)?;
@@ -434,14 +425,7 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> CallResult {
         let api = "fmi2SetString";
-        self.require(
-            &[
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepMode,
-            ],
-            api,
-        )?;
+        self.require(WRITABLE, api)?;
         for (&r, x) in vr.iter().zip(values) {
             let v = self.var(r)?;
             Self::check_kind(v, &[Kind::String], api)?;
@@ -458,14 +442,7 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn set_input_derivatives(&mut self, vr: &[u32], order: &[i32], values: &[f64]) -> CallResult {
         let api = "fmi2SetRealInputDerivatives";
-        self.require(
-            &[
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepMode,
-            ],
-            api,
-        )?;
+        self.require(WRITABLE, api)?;
         for ((&r, &o), &x) in vr.iter().zip(order).zip(values) {
             let v = self.var(r)?;
             let slot = self.input_slot[r as usize]

@@ -18,7 +18,7 @@
 //! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
-use super::{params, table, InputSignal, Kind, Model, ModelError, Variable};
+use super::{params, table, Driven, InputSignal, Kind, Model, ModelError, Variable};
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::harmonics::Harmonics;
@@ -528,6 +528,8 @@ impl Mesh {
     }
 }
 
+crate::driven_by_field!(Mesh);
+
 impl System<N> for Mesh {
     type Mode = Mode;
 
@@ -714,13 +716,7 @@ impl GearStage {
     /// The ODE system with `inputs`: borrowed when they are the ones it holds (every doStep),
     /// a copy only for outputs read after a new input was set.
     fn system_with(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Mesh> {
-        if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
-            std::borrow::Cow::Borrowed(&self.sys)
-        } else {
-            let mut sys = self.sys.clone();
-            sys.inputs = [inputs[0], inputs[1]];
-            std::borrow::Cow::Owned(sys)
-        }
+        self.sys.with_inputs(inputs)
     }
 
     fn outputs(&self, inputs: &[InputSignal]) -> Vec<f64> {

@@ -13,7 +13,7 @@
 //! (induction machine parameter table: `r_s = 0.262`, `X_ls = X'_lr = 1.206`, `X_M = 54.02`,
 //! `r'_r = 0.187` ohm at 60 Hz, `J = 11.06 kg m2`, base torque 1.98e3 N.m).
 use super::params;
-use super::{table, InputSignal, Kind, Model, ModelError, Variable};
+use super::{step_integrated, table, Driven, InputSignal, Kind, Model, ModelError, Variable};
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
 use crate::physics::induction_machine::Machine;
 use nalgebra::SVector;
@@ -247,17 +247,7 @@ fn check_inputs(inputs: &[InputSignal], t: f64) -> Result<(), ModelError> {
     Ok(())
 }
 
-impl InductionMotor {
-    fn with_inputs(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Drive> {
-        if InputSignal::all_same(&inputs[..3], &self.sys.inputs) {
-            std::borrow::Cow::Borrowed(&self.sys)
-        } else {
-            let mut sys = self.sys.clone();
-            sys.inputs = [inputs[0], inputs[1], inputs[2]];
-            std::borrow::Cow::Owned(sys)
-        }
-    }
-}
+crate::driven_by_field!(Drive);
 
 impl Model for InductionMotor {
     const NAME: &'static str = "InductionMotor";
@@ -318,28 +308,20 @@ impl Model for InductionMotor {
 
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
         check_inputs(inputs, t)?;
-        if h / self.integ.max_step > MAX_STEPS_PER_CALL {
-            return Err(ModelError::msg(format!(
-                "a communication step of {h} s is more than {MAX_STEPS_PER_CALL:e} times maxStep = {} s: take shorter steps or raise maxStep",
-                self.integ.max_step
-            )));
-        }
-        let u = [inputs[0], inputs[1], inputs[2]];
-        let changed = !InputSignal::all_same(&u, &self.sys.inputs);
-        if changed {
-            self.sys.inputs = u;
-            self.integ.rollback(&self.sys, self.t);
-        }
-        let target = t + h;
-        self.integ
-            .advance(&self.sys, target, changed)
-            .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
-        self.t = target;
+        step_integrated(
+            &mut self.sys,
+            &mut self.integ,
+            inputs,
+            t,
+            h,
+            MAX_STEPS_PER_CALL,
+        )?;
+        self.t = t + h;
         Ok(())
     }
 
     fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
-        let sys = self.with_inputs(inputs);
+        let sys = self.sys.with_inputs(inputs);
         let (y, _) = self.integ.state_at(self.t);
         let (e, _) = sys.eval(self.t, &y);
         match v {
@@ -360,7 +342,7 @@ impl Model for InductionMotor {
         if order != 1 {
             return None;
         }
-        let sys = self.with_inputs(inputs);
+        let sys = self.sys.with_inputs(inputs);
         let (y, _) = self.integ.state_at(self.t);
         let (e, _) = sys.eval(self.t, &y);
         match v {

@@ -6,7 +6,7 @@
 //! (an absolute path, or relative to the master's working directory), once, at
 //! initialization; the table travels with the FMU state.
 use super::params::{self, param};
-use super::{table, InputSignal, Kind, Model, ModelError, Variable};
+use super::{step_integrated, table, Driven, InputSignal, Kind, Model, ModelError, Variable};
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
 use crate::physics::load_law::{parse_table, LoadLaw};
 use nalgebra::SVector;
@@ -212,17 +212,7 @@ fn build_law(values: &[f64], strings: &[String]) -> Result<LoadLaw, ModelError> 
     })
 }
 
-impl Load {
-    fn with_inputs(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Rotor> {
-        if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
-            std::borrow::Cow::Borrowed(&self.sys)
-        } else {
-            let mut sys = self.sys.clone();
-            sys.inputs = [inputs[0], inputs[1]];
-            std::borrow::Cow::Owned(sys)
-        }
-    }
-}
+crate::driven_by_field!(Rotor);
 
 impl Model for Load {
     const NAME: &'static str = "Load";
@@ -281,28 +271,20 @@ impl Model for Load {
 
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
         params::finite_inputs(&TABLE, inputs)?;
-        if h / self.integ.max_step > MAX_STEPS_PER_CALL {
-            return Err(ModelError::msg(format!(
-                "a communication step of {h} s is more than {MAX_STEPS_PER_CALL:e} times maxStep = {} s: take shorter steps or raise maxStep",
-                self.integ.max_step
-            )));
-        }
-        let u = [inputs[0], inputs[1]];
-        let changed = !InputSignal::all_same(&u, &self.sys.inputs);
-        if changed {
-            self.sys.inputs = u;
-            self.integ.rollback(&self.sys, self.t);
-        }
-        let target = t + h;
-        self.integ
-            .advance(&self.sys, target, changed)
-            .map_err(|e| ModelError::msg(format!("integration failed: {e}")))?;
-        self.t = target;
+        step_integrated(
+            &mut self.sys,
+            &mut self.integ,
+            inputs,
+            t,
+            h,
+            MAX_STEPS_PER_CALL,
+        )?;
+        self.t = t + h;
         Ok(())
     }
 
     fn output(&self, v: u32, inputs: &[InputSignal]) -> f64 {
-        let sys = self.with_inputs(inputs);
+        let sys = self.sys.with_inputs(inputs);
         let (y, _) = self.integ.state_at(self.t);
         match v {
             vr::PHI => y[0],
@@ -317,7 +299,7 @@ impl Model for Load {
         if order != 1 {
             return None;
         }
-        let sys = self.with_inputs(inputs);
+        let sys = self.sys.with_inputs(inputs);
         let (y, _) = self.integ.state_at(self.t);
         match v {
             vr::PHI => Some(y[1]),

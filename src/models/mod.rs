@@ -118,6 +118,73 @@ impl InputSignal {
     }
 }
 
+/// An ODE system that holds the input signals of its model (the first `inputs().len()`
+/// inputs of the FMU, in table order).
+pub trait Driven: Clone {
+    fn inputs(&self) -> &[InputSignal];
+    fn inputs_mut(&mut self) -> &mut [InputSignal];
+
+    /// The system with `inputs`: borrowed when they are the ones it holds (every doStep),
+    /// a copy only for outputs read after a new input was set.
+    fn with_inputs(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Self> {
+        let n = self.inputs().len();
+        if InputSignal::all_same(&inputs[..n], self.inputs()) {
+            std::borrow::Cow::Borrowed(self)
+        } else {
+            let mut sys = self.clone();
+            sys.inputs_mut().copy_from_slice(&inputs[..n]);
+            std::borrow::Cow::Owned(sys)
+        }
+    }
+}
+
+/// `impl Driven` for a system type whose input signals are its field `inputs`.
+#[macro_export]
+macro_rules! driven_by_field {
+    ($t:ty) => {
+        impl $crate::models::Driven for $t {
+            fn inputs(&self) -> &[$crate::models::InputSignal] {
+                &self.inputs
+            }
+            fn inputs_mut(&mut self) -> &mut [$crate::models::InputSignal] {
+                &mut self.inputs
+            }
+        }
+    };
+}
+
+/// One doStep of a model integrated by the shared integrator: new inputs roll the
+/// integrator back to the communication point `t`, then it advances to `t + h`.
+/// Refuses steps of more than `max_calls` times the integrator's largest step, so the work
+/// of one call stays bounded.
+pub fn step_integrated<const N: usize, S>(
+    sys: &mut S,
+    integ: &mut crate::integrator::Integrator<N, S::Mode>,
+    inputs: &[InputSignal],
+    t: f64,
+    h: f64,
+    max_calls: f64,
+) -> Result<(), ModelError>
+where
+    S: Driven + crate::integrator::System<N>,
+{
+    if h / integ.max_step > max_calls {
+        return Err(ModelError::msg(format!(
+            "a communication step of {h} s is more than {max_calls:e} times maxStep = {} s: take shorter steps or raise maxStep",
+            integ.max_step
+        )));
+    }
+    let n = sys.inputs().len();
+    let changed = !InputSignal::all_same(&inputs[..n], sys.inputs());
+    if changed {
+        sys.inputs_mut().copy_from_slice(&inputs[..n]);
+        integ.rollback(sys, t);
+    }
+    integ
+        .advance(sys, t + h, changed)
+        .map_err(|e| ModelError::msg(format!("integration failed: {e}")))
+}
+
 /// A rejected value or failed computation, naming the variable where there is one.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelError {
