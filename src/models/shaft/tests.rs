@@ -394,3 +394,63 @@ fn state_round_trips_through_serialization() {
     let back: Shaft = postcard::from_bytes(&bytes).unwrap();
     assert_eq!(back, s);
 }
+
+/// Inertias `J_1 = mu J_s` and `100 J_s` on a lossless wave shaft, coupled by a master that
+/// holds the speeds (no input derivatives) and the torques over each step: the largest
+/// total energy over 1 s (about 1000 round trips) relative to the start.
+fn held_coupling_energy_growth(cells: f64, steps_per_cell: f64, mu: f64) -> f64 {
+    let (g, rho) = (8.1e10f64, 7850.0);
+    let length = (g / rho).sqrt() * 1e-3;
+    let v = wave_values(g, rho, length, cells);
+    let (_, td, z) = wave_parameters(g, rho, length, 0.1, 0.0);
+    let (j1, j2) = (mu * z * td, 100.0 * z * td);
+    let h = td / cells / steps_per_cell;
+    let mut st = [(0.0, 1.0), (0.0, -0.01 * mu)];
+    let held_in =
+        |st: &[(f64, f64); 2]| vec![held(st[0].0), held(st[0].1), held(st[1].0), held(st[1].1)];
+    let energy = |s: &Shaft, st: &[(f64, f64); 2]| {
+        0.5 * j1 * st[0].1 * st[0].1
+            + 0.5 * j2 * st[1].1 * st[1].1
+            + s.output(vr::E_STORED, &held_in(st))
+    };
+    let mut s = Shaft::initialize(&v, &held_in(&st), 0.0, None).unwrap();
+    let e0 = energy(&s, &st);
+    let mut emax: f64 = e0;
+    for k in 0..(1.0 / h) as usize {
+        let u = held_in(&st);
+        let acc = [s.output(vr::TAU_A, &u) / j1, s.output(vr::TAU_B, &u) / j2];
+        s.do_step(&u, k as f64 * h, h).unwrap();
+        for (e, a) in st.iter_mut().zip(acc) {
+            e.0 += e.1 * h + 0.5 * a * h * h;
+            e.1 += a * h;
+        }
+        emax = emax.max(energy(&s, &st));
+        if emax > 1e6 * e0 {
+            break;
+        }
+    }
+    emax / e0
+}
+
+#[test]
+fn held_coupling_is_stable_with_four_steps_per_cell_and_not_with_one() {
+    // The sampled delay line has a mode at the step's Nyquist frequency; a master holding
+    // speeds and torques feeds it (explicit coupling) unless a cell averages over several
+    // steps (README: choose waveCells <= T_d/(4 h) for masters without input derivatives).
+    for (cells, per_cell, mu) in [
+        (8.0, 4.0, 1.0),
+        (4.0, 8.0, 0.1),
+        (2.0, 16.0, 0.1),
+        (4.0, 12.0, 0.05),
+    ] {
+        let g = held_coupling_energy_growth(cells, per_cell, mu);
+        println!("{cells} cells, {per_cell} steps per cell, mu {mu}: energy max/initial {g:.3}");
+        assert!(g < 1.2, "{cells} cells, {per_cell} steps per cell: {g}");
+    }
+    let g = held_coupling_energy_growth(8.0, 1.0, 1.0);
+    println!("8 cells, 1 step per cell: energy max/initial {g:.3e}");
+    assert!(
+        g > 1e3,
+        "the instability this test documents went away: update the README"
+    );
+}
