@@ -151,6 +151,41 @@ def pack_ssp():
     return ssp
 
 
+def natural_frequencies(segments=8):
+    """Undamped natural frequencies [Hz] of the linearised drive at mean mesh stiffness: the
+    motor, gear and load inertias, each shaft cut into `segments` lumped elements (its
+    inertia spread over the nodes), the meshes as springs on the line of action."""
+    g = 8.1e10
+    inertia, springs, meshes = [11.06], [], []
+    node = 0
+    for i, (length, d) in enumerate(SHAFTS):
+        ip = math.pi * d**4 / 32
+        k, js = g * ip / length * segments, RHO_STEEL * ip * length / segments
+        inertia[node] += js / 2
+        prev = node
+        for _ in range(segments - 1):
+            inertia.append(js)
+            springs.append((prev, len(inertia) - 1, k))
+            prev = len(inertia) - 1
+        if i < len(STAGES):
+            p = stage_parameters(*STAGES[i])
+            inertia += [p["J_a"] + js / 2, p["J_b"]]
+            springs.append((prev, len(inertia) - 2, k))
+            meshes.append((len(inertia) - 2, len(inertia) - 1, p["mesh.k_mean"], p["rb_a"], p["rb_b"]))
+            node = len(inertia) - 1
+        else:
+            inertia.append(LOAD_J + js / 2)
+            springs.append((prev, len(inertia) - 1, k))
+    n = len(inertia)
+    stiff = np.zeros((n, n))
+    for a, b, k in springs:
+        stiff[np.ix_([a, b], [a, b])] += k * np.array([[1, -1], [-1, 1]])
+    for a, b, k, ra, rb in meshes:
+        stiff[np.ix_([a, b], [a, b])] += k * np.array([[ra * ra, -ra * rb], [-ra * rb, rb * rb]])
+    w2 = np.linalg.eigvals(stiff / np.array(inertia)[:, None]).real
+    return np.sort(np.sqrt(np.abs(w2)))[1:] / (2 * math.pi)
+
+
 # Recorded signals: (column, element, variable).
 SIGNALS = [("motor.tau_el", "motor", "tau_el"), ("motor.w", "motor", "flange.w"), ("motor.i_s", "motor", "i_s"),
            ("stage1.force", "stage1", "mesh.force"), ("stage2.force", "stage2", "mesh.force"),
@@ -226,10 +261,14 @@ def plot(data, path):
     for j, (m, za, zb, b) in enumerate(STAGES, 1):
         marks.append((za * w_end / ratio / (2 * math.pi), f"mesh {j}"))
         ratio *= zb / za
+    for j, fn in enumerate(natural_frequencies()[:7], 1):
+        ax[3].axvline(fn, color="g", lw=0.6, ls=":")
+        ax[3].text(fn, spec.max() / 30, f"f{j}", rotation=90, va="top", fontsize=7, color="g")
     for fm, label in marks:
         ax[3].axvline(fm, color="r", lw=0.6, ls="--")
         ax[3].text(fm, spec.max(), label, rotation=90, va="top", fontsize=7)
-    ax[3].set(title=f"Amplitude spectrum of the stage 1 torque, t >= {t[-1] / 2:.2f} s (Fig. 4)", xlabel="f [Hz]",
+    ax[3].set(title=f"Amplitude spectrum of the stage 1 torque, t >= {t[-1] / 2:.2f} s (Fig. 4); red: mesh, green: natural",
+              xlabel="f [Hz]",
               ylabel="amplitude [N.m]", xlim=(0, 1500))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -242,6 +281,7 @@ def main():
     ap.add_argument("--sample", type=float, default=1e-4, help="output interval [s]")
     a = ap.parse_args()
     print(f"[seed000] {a.stop} s at a communication step of {a.step} s in libcosim (SSP: out/seed000.ssp)")
+    print("[seed000] natural frequencies (lumped, mean mesh stiffness) [Hz]:", np.round(natural_frequencies()[:7], 1))
     data = run(a.stop, a.step, a.sample)
     OUT.mkdir(exist_ok=True)
     header = "t," + ",".join(s[0] for s in SIGNALS)
