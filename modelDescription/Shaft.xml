@@ -97,8 +97,8 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="waveCells" valueReference="19" description="cells per travel time of the wave line, 2..100000 (model 2)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="32"/>
+    <ScalarVariable name="waveCells" valueReference="19" description="cells per travel time of the wave line, 2..100000; 0: T_d/(4h) for the first step h (model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

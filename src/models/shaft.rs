@@ -162,9 +162,9 @@ static TABLE: [Variable; vr::COUNT as usize] = {
         parameter(
             "waveCells",
             Integer,
-            32.0,
+            0.0,
             "",
-            "cells per travel time of the wave line, 2..100000 (model 2)",
+            "cells per travel time of the wave line, 2..100000; 0: T_d/(4h) for the first step h (model 2)",
         ),
     ]])
 };
@@ -188,6 +188,34 @@ pub struct Shaft {
     psi_cell: [f64; 2],
     e_diss: f64,
     e_in: f64,
+    /// `waveCells = 0`: the line's initial state, rebuilt at the first step with
+    /// `T_d/(4h)` cells (at least 4 communication steps per cell, see the README).
+    auto_cells: Option<LineStart>,
+}
+
+/// What a wave line is built from \[N.m.s/rad, s, s, N.m, rad/s, rad/s\].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct LineStart {
+    z: f64,
+    td: f64,
+    t0: f64,
+    t_static: f64,
+    w_a: f64,
+    w_b: f64,
+}
+
+impl LineStart {
+    fn build(&self, n: usize) -> WaveLine {
+        WaveLine::new(
+            self.z,
+            self.td,
+            n,
+            self.t0,
+            self.t_static,
+            self.w_a,
+            self.w_b,
+        )
+    }
 }
 
 /// Stiffness, travel time, impedance of the geometry \[N.m/rad, s, N.m.s/rad\].
@@ -322,6 +350,7 @@ impl Model for Shaft {
         params::finite_inputs(&TABLE, inputs)?;
         let d = params::non_negative(&TABLE, values, vr::D)?;
         let [pa, wa, pb, wb] = Self::ends(inputs, t0);
+        let mut auto_cells = None;
         let body = match param(values, vr::MODEL) as i32 {
             1 => Body::Massless {
                 c: params::positive(&TABLE, values, vr::C)?,
@@ -338,9 +367,22 @@ impl Model for Shaft {
                         format!("must be < d_outer = {d_o}, got {d_i}"),
                     ));
                 }
-                let n = params::in_range(&TABLE, values, vr::CELLS, 2.0, 1e5)? as usize;
                 let (k, td, z) = wave_parameters(g, rho, length, d_o, d_i);
-                Body::Wave(WaveLine::new(z, td, n, t0, k * (pb - pa), wa, wb))
+                let start = LineStart {
+                    z,
+                    td,
+                    t0,
+                    t_static: k * (pb - pa),
+                    w_a: wa,
+                    w_b: wb,
+                };
+                let n = if param(values, vr::CELLS) == 0.0 {
+                    auto_cells = Some(start);
+                    2
+                } else {
+                    params::in_range(&TABLE, values, vr::CELLS, 2.0, 1e5)? as usize
+                };
+                Body::Wave(start.build(n))
             }
             m => {
                 return Err(ModelError::var(
@@ -357,10 +399,15 @@ impl Model for Shaft {
             psi_cell: [pa, pb],
             e_diss: 0.0,
             e_in: 0.0,
+            auto_cells,
         })
     }
 
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<(), ModelError> {
+        if let Some(start) = self.auto_cells.take() {
+            let n = (start.td / (4.0 * h)).floor().clamp(2.0, 1e5) as usize;
+            self.body = Body::Wave(start.build(n));
+        }
         match self.body {
             Body::Massless { c } => self.step_massless(c, inputs, t, h),
             Body::Wave(_) => self.step_wave(inputs, t, h)?,

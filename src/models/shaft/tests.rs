@@ -454,3 +454,23 @@ fn held_coupling_is_stable_with_four_steps_per_cell_and_not_with_one() {
         "the instability this test documents went away: update the README"
     );
 }
+
+#[test]
+fn automatic_cell_count_gives_four_steps_per_cell() {
+    let v = wave_values(8.1e10, 7850.0, 1.0, 0.0);
+    let (_, td, z) = wave_parameters(8.1e10, 7850.0, 1.0, 0.1, 0.0);
+    let h = td / 40.0;
+    let rest = vec![held(0.0); 4];
+    let mut s = Shaft::initialize(&v, &rest, 0.0, None).unwrap();
+    let u = |t: f64| vec![held(2.0 * t), held(2.0), held(0.0), held(0.0)];
+    for k in 0..80 {
+        let t = k as f64 * h;
+        s.do_step(&u(t), t, h).unwrap();
+        let Body::Wave(line) = &s.body else { panic!() };
+        assert!((line.cell() - td / 10.0).abs() < 1e-15, "{}", line.cell());
+        // The wave started at t = 0 reaches end b at exactly T_d = 40 steps.
+        let tau_b = s.output(vr::TAU_B, &u(t + h));
+        let want = if k + 1 < 40 { 0.0 } else { 4.0 * z };
+        assert!((tau_b - want).abs() < 1e-9 * z, "step {k}: {tau_b}");
+    }
+}
