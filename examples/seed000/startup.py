@@ -41,6 +41,7 @@ STAGES = [(5e-3, 21, 79, 0.10), (8e-3, 22, 83, 0.14), (12e-3, 23, 87, 0.20), (18
 # (length [m], outer diameter [m]) of shafts 1..5: motor-stage 1, ..., stage 4-load
 SHAFTS = [(1.0, 0.10), (0.8, 0.15), (0.8, 0.25), (1.0, 0.40), (1.5, 0.60)]
 LOAD_J = 2e4
+STOP_FULL = 4.0  # the full start-up [s] (the SSD's DefaultExperiment; --stop runs shorter)
 MOTOR = {}  # Krause's 500 hp machine: the InductionMotor defaults
 
 
@@ -101,7 +102,7 @@ def xml_value(v):
     return f'<ssv:Real value="{v!r}"/>'
 
 
-def write_ssd_ssv(stop):
+def write_ssd_ssv():
     comps = components()
     (HERE / "parameters").mkdir(exist_ok=True)
     for name, (_, params, _) in comps.items():
@@ -132,7 +133,7 @@ def write_ssd_ssv(stop):
     for a, ac, b, bc in connections():
         ssd.append(f'      <ssd:Connection startElement="{a}" startConnector="{ac}" endElement="{b}" endConnector="{bc}"/>')
     ssd += ["    </ssd:Connections>", "  </ssd:System>",
-            f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{stop}"/>', "</ssd:SystemStructureDescription>"]
+            f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{STOP_FULL}"/>', "</ssd:SystemStructureDescription>"]
     (HERE / "SystemStructure.ssd").write_text("\n".join(ssd) + "\n")
 
 
@@ -200,7 +201,7 @@ def run(stop, step, sample):
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
-    write_ssd_ssv(stop)
+    write_ssd_ssv()
     ssp = pack_ssp()
     ex = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * 1e9)))
     obs = CosimObserver.create_last_value()
@@ -276,7 +277,7 @@ def plot(data, path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--stop", type=float, default=4.0, help="simulated time [s]")
+    ap.add_argument("--stop", type=float, default=STOP_FULL, help="simulated time [s]")
     ap.add_argument("--step", type=float, default=1e-5, help="communication step [s]")
     ap.add_argument("--sample", type=float, default=1e-4, help="output interval [s]")
     a = ap.parse_args()
