@@ -2,6 +2,7 @@
 //! variable table: names, value references, causality, variability, start values, units,
 //! declared types and ModelStructure. The XML and the table can never drift apart.
 use gearfmu::fmi2::model_description::{causality, model_description, real, variability};
+use gearfmu::fmi2::registry;
 use gearfmu::models::gear_stage::GearStage;
 use gearfmu::models::{Causality, Kind, Model};
 use quick_xml::events::Event;
@@ -54,7 +55,7 @@ fn parse(xml: &str) -> Parsed {
                         attrs: a,
                         ..Default::default()
                     }),
-                    "Real" | "Integer" | "Boolean" if section == "ModelVariables" => {
+                    "Real" | "Integer" | "Boolean" | "String" if section == "ModelVariables" => {
                         let v = p.vars.last_mut().unwrap();
                         v.elem = name;
                         v.elem_attrs = a;
@@ -121,6 +122,7 @@ fn check_model<M: Model>() {
             Kind::Real => ("Real", v.start.map(real)),
             Kind::Integer => ("Integer", v.start.map(|s| (s as i64).to_string())),
             Kind::Boolean => ("Boolean", v.start.map(|s| (s != 0.0).to_string())),
+            Kind::String => ("String", Some(v.start_text.to_string())),
         };
         assert_eq!(x.elem, elem, "{}", v.name);
         assert_eq!(
@@ -244,7 +246,7 @@ fn gear_stage_xml_matches_the_variable_table() {
 #[test]
 fn every_unit_of_a_variable_is_defined() {
     use gearfmu::fmi2::model_description::UNITS;
-    for v in GearStage::variables() {
+    for v in registry::MODELS.iter().flat_map(|m| (m.variables)()) {
         assert!(
             v.unit.is_empty() || UNITS.iter().any(|(u, _)| *u == v.unit),
             "unit {} of {} has no UnitDefinition",
@@ -252,4 +254,88 @@ fn every_unit_of_a_variable_is_defined() {
             v.name
         );
     }
+}
+
+fn has_all(names: &[&str], required: &[&str]) {
+    for r in required {
+        assert!(names.contains(r), "{r}");
+    }
+}
+
+#[test]
+fn shaft_xml_matches_the_variable_table() {
+    use gearfmu::models::shaft::Shaft;
+    check_model::<Shaft>();
+    let names: Vec<&str> = Shaft::variables().iter().map(|v| v.name).collect();
+    has_all(
+        &names,
+        &[
+            "flange_a.phi",
+            "flange_a.w",
+            "flange_b.phi",
+            "flange_b.w",
+            "flange_a.tau",
+            "flange_b.tau",
+            "twist",
+            "tau_mid",
+            "energy.stored",
+            "energy.dissipated",
+            "shaftModel",
+            "G",
+            "rho",
+            "length",
+            "d_outer",
+            "d_inner",
+        ],
+    );
+}
+
+#[test]
+fn induction_motor_xml_matches_the_variable_table() {
+    use gearfmu::models::induction_motor::InductionMotor;
+    check_model::<InductionMotor>();
+    let names: Vec<&str> = InductionMotor::variables().iter().map(|v| v.name).collect();
+    has_all(
+        &names,
+        &[
+            "flange.tau",
+            "voltageScale",
+            "frequencyScale",
+            "flange.phi",
+            "flange.w",
+            "flange.a",
+            "tau_el",
+            "i_s",
+            "slip",
+            "Rs",
+            "Rr",
+            "Ls_sigma",
+            "Lr_sigma",
+            "Lm",
+            "polePairs",
+            "V_rated",
+            "f_rated",
+            "J",
+        ],
+    );
+}
+
+#[test]
+fn load_xml_matches_the_variable_table() {
+    use gearfmu::models::load::Load;
+    check_model::<Load>();
+    let names: Vec<&str> = Load::variables().iter().map(|v| v.name).collect();
+    has_all(
+        &names,
+        &[
+            "flange.tau",
+            "tau_ext",
+            "flange.phi",
+            "flange.w",
+            "flange.a",
+            "tau_load",
+            "law",
+            "table.file",
+        ],
+    );
 }

@@ -24,6 +24,20 @@ pub enum Phase {
     Error,
 }
 
+/// States in which values can be read.
+const READABLE: &[Phase] = &[
+    Phase::InitializationMode,
+    Phase::StepMode,
+    Phase::Terminated,
+    Phase::Error,
+];
+/// States in which values can be set.
+const WRITABLE: &[Phase] = &[
+    Phase::Instantiated,
+    Phase::InitializationMode,
+    Phase::StepMode,
+];
+
 /// A call's outcome: the status and, for anything but OK, the message to log.
 pub type CallResult = Result<(), String>;
 
@@ -49,6 +63,10 @@ pub trait FmuInstance {
     fn set_real(&mut self, vr: In<u32>, values: In<f64>) -> CallResult;
     fn set_integer(&mut self, vr: In<u32>, values: In<i32>) -> CallResult;
     fn set_boolean(&mut self, vr: In<u32>, values: In<i32>) -> CallResult;
+    /// String values, each valid until the next `fmi2SetString`, reset or state restore.
+    fn get_string(&self, vr: In<u32>, out: Out<*const std::os::raw::c_char>) -> CallResult;
+    /// Sets String variables to `value(i)` (`None`: a NULL string, refused).
+    fn set_string(&mut self, vr: In<u32>, value: &dyn Fn(usize) -> Option<String>) -> CallResult;
     fn set_input_derivatives(&mut self, vr: In<u32>, order: In<i32>, values: In<f64>)
         -> CallResult;
     fn get_output_derivatives(&self, vr: In<u32>, order: In<i32>, out: Out<f64>) -> CallResult;
@@ -70,6 +88,8 @@ struct Core<M: Model> {
     phase: Phase,
     /// Parameter values by value reference (outputs unused).
     values: Vec<f64>,
+    /// String parameter values by value reference (empty for other rows).
+    strings: Vec<String>,
     /// Input signals, in table order of the inputs.
     inputs: Vec<InputSignal>,
     model: Option<M>,
@@ -83,6 +103,9 @@ struct Core<M: Model> {
 pub struct Instance<M: Model> {
     logger: Logger,
     core: Core<M>,
+    /// `core.strings` as C strings: what fmi2GetString hands out (valid until the next
+    /// fmi2SetString, reset or state restore; never reallocated by a get).
+    string_c: Vec<std::ffi::CString>,
     /// Input slot of each value reference, if it is an input.
     input_slot: Vec<Option<usize>>,
 }
@@ -90,6 +113,7 @@ pub struct Instance<M: Model> {
 fn fresh_core<M: Model>() -> Core<M> {
     let vars = M::variables();
     let values = vars.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+    let strings = vars.iter().map(|v| v.start_text.to_string()).collect();
     let inputs = vars
         .iter()
         .filter(|v| v.causality == Causality::Input)
@@ -101,6 +125,7 @@ fn fresh_core<M: Model>() -> Core<M> {
     Core {
         phase: Phase::Instantiated,
         values,
+        strings,
         inputs,
         model: None,
         start_time: 0.0,
@@ -114,6 +139,15 @@ fn fresh_core<M: Model>() -> Core<M> {
 /// no trailing bytes, the table sizes of this model, finite numbers, parameter values that
 /// are choices where the table says so, a phase that fits the presence of a model, and the
 /// model itself re-validated against one rebuilt from the parameters ([`Model::restored`]).
+/// The C strings of String variable values (NUL characters, refused by fmi2SetString and
+/// by [`parse_state`], become empty strings).
+fn c_strings(strings: &[String]) -> Vec<std::ffi::CString> {
+    strings
+        .iter()
+        .map(|s| std::ffi::CString::new(s.as_str()).unwrap_or_default())
+        .collect()
+}
+
 fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
     let (core, rest): (Core<M>, &[u8]) =
         postcard::take_from_bytes(bytes).map_err(|e| format!("FMU state is corrupt: {e}"))?;
@@ -128,7 +162,10 @@ fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
         .iter()
         .filter(|v| v.causality == Causality::Input)
         .count();
-    if core.values.len() != vars.len() || core.inputs.len() != n_inputs {
+    if core.values.len() != vars.len()
+        || core.strings.len() != vars.len()
+        || core.inputs.len() != n_inputs
+    {
         return Err("FMU state does not belong to this model".into());
     }
     for (v, &x) in vars.iter().zip(&core.values) {
@@ -140,7 +177,7 @@ fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
                     && x.abs() <= i32::MAX as f64
                     && (v.choices.is_empty() || v.choices.iter().any(|c| c.0 as f64 == x))
             }
-            Kind::Real => true,
+            Kind::Real | Kind::String => true,
         };
         if !ok {
             return Err(format!(
@@ -149,10 +186,7 @@ fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
             ));
         }
     }
-    let finite_input = |u: &InputSignal| {
-        u.value.is_finite() && u.t_ref.is_finite() && u.der.iter().all(|d| d.is_finite())
-    };
-    if !core.inputs.iter().all(finite_input) {
+    if !core.inputs.iter().all(InputSignal::is_finite) {
         return Err("FMU state refused: an input is not finite".into());
     }
     let times_ok = core.start_time.is_finite()
@@ -172,8 +206,14 @@ fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
     }
     let mut core = core;
     if let Some(m) = core.model.take() {
-        let fresh = M::initialize(&core.values, &core.inputs, 0.0, core.tolerance)
-            .map_err(|e| format!("FMU state refused: its parameters are invalid: {e}"))?;
+        let fresh = M::initialize_with_strings(
+            &core.values,
+            &core.strings,
+            &core.inputs,
+            0.0,
+            core.tolerance,
+        )
+        .map_err(|e| format!("FMU state refused: its parameters are invalid: {e}"))?;
         core.model = Some(m.restored(fresh, &core.inputs).map_err(|e| e.to_string())?);
     }
     Ok(core)
@@ -181,6 +221,8 @@ fn parse_state<M: Model>(bytes: &[u8]) -> Result<Core<M>, String> {
 
 impl<M: Model> Instance<M> {
     pub fn new(logger: Logger) -> Self {
+        let core = fresh_core::<M>();
+        let string_c = c_strings(&core.strings);
         let mut n = 0;
         let input_slot = M::variables()
             .iter()
@@ -193,7 +235,8 @@ impl<M: Model> Instance<M> {
             .collect();
         Instance {
             logger,
-            core: fresh_core::<M>(),
+            core,
+            string_c,
             input_slot,
         }
     }
@@ -234,8 +277,9 @@ impl<M: Model> Instance<M> {
             (Some(m), _) => Ok(std::borrow::Cow::Borrowed(m)),
             (None, Phase::InitializationMode) => {
                 let c = &self.core;
-                let m = M::initialize(&c.values, &c.inputs, 0.0, c.tolerance)
-                    .map_err(|e| e.to_string())?;
+                let m =
+                    M::initialize_with_strings(&c.values, &c.strings, &c.inputs, 0.0, c.tolerance)
+                        .map_err(|e| e.to_string())?;
                 Ok(std::borrow::Cow::Owned(m))
             }
             _ => Err("outputs are not available before initialization".into()),
@@ -251,15 +295,7 @@ impl<M: Model> Instance<M> {
         kinds: &[Kind],
         api: &str,
     ) -> CallResult {
-        self.require(
-            &[
-                Phase::InitializationMode,
-                Phase::StepMode,
-                Phase::Terminated,
-                Phase::Error,
-            ],
-            api,
-        )?;
+        self.require(READABLE, api)?;
         let mut model = None;
         for i in 0..vr.len() {
             let r = vr.get(i);
@@ -294,14 +330,7 @@ impl<M: Model> Instance<M> {
         kinds: &[Kind],
         api: &str,
     ) -> CallResult {
-        self.require(
-            &[
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepMode,
-            ],
-            api,
-        )?;
+        self.require(WRITABLE, api)?;
         for i in 0..vr.len() {
             let r = vr.get(i);
             let v = self.var(r)?;
@@ -422,7 +451,7 @@ impl<M: Model> FmuInstance for Instance<M> {
     fn exit_initialization_mode(&mut self) -> CallResult {
         self.require(&[Phase::InitializationMode], "fmi2ExitInitializationMode")?;
         let c = &mut self.core;
-        let m = M::initialize(&c.values, &c.inputs, 0.0, c.tolerance)
+        let m = M::initialize_with_strings(&c.values, &c.strings, &c.inputs, 0.0, c.tolerance)
             .map_err(|e| format!("fmi2ExitInitializationMode: invalid parameter {e}"))?;
         if let (Some((h, var)), Some(stop)) = (m.step_limit(), c.stop_time) {
             let horizon = stop - c.start_time;
@@ -455,6 +484,7 @@ impl<M: Model> FmuInstance for Instance<M> {
             "fmi2Reset",
         )?;
         self.core = fresh_core::<M>();
+        self.string_c = c_strings(&self.core.strings);
         Ok(())
     }
 
@@ -500,6 +530,41 @@ impl<M: Model> FmuInstance for Instance<M> {
         self.set_values(vr, value, &[Kind::Boolean], "fmi2SetBoolean")
     }
 
+    fn get_string(&self, vr: In<u32>, mut out: Out<*const std::os::raw::c_char>) -> CallResult {
+        let api = "fmi2GetString";
+        self.require(READABLE, api)?;
+        check_lengths(vr.len(), out.len())?;
+        for i in 0..vr.len() {
+            let r = vr.get(i);
+            let v = self.var(r)?;
+            Self::check_kind(v, &[Kind::String], api)?;
+            out.set(i, self.string_c[r as usize].as_ptr());
+        }
+        Ok(())
+    }
+
+    fn set_string(&mut self, vr: In<u32>, value: &dyn Fn(usize) -> Option<String>) -> CallResult {
+        let api = "fmi2SetString";
+        self.require(WRITABLE, api)?;
+        for i in 0..vr.len() {
+            let r = vr.get(i);
+            let v = self.var(r)?;
+            Self::check_kind(v, &[Kind::String], api)?;
+            if v.variability == Variability::Fixed && self.core.phase == Phase::StepMode {
+                return Err(format!(
+                    "{api}: '{}' is a fixed parameter and cannot be set after initialization",
+                    v.name
+                ));
+            }
+            let x = value(i).ok_or_else(|| format!("{api}: '{}': the value is NULL", v.name))?;
+            let c = std::ffi::CString::new(x.clone())
+                .map_err(|_| format!("{api}: '{}' must not contain NUL", v.name))?;
+            self.core.strings[r as usize] = x;
+            self.string_c[r as usize] = c;
+        }
+        Ok(())
+    }
+
     fn set_input_derivatives(
         &mut self,
         vr: In<u32>,
@@ -507,14 +572,7 @@ impl<M: Model> FmuInstance for Instance<M> {
         values: In<f64>,
     ) -> CallResult {
         let api = "fmi2SetRealInputDerivatives";
-        self.require(
-            &[
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepMode,
-            ],
-            api,
-        )?;
+        self.require(WRITABLE, api)?;
         check_lengths(vr.len(), order.len())?;
         check_lengths(vr.len(), values.len())?;
         for i in 0..vr.len() {
@@ -650,6 +708,7 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn restore_state(&mut self, bytes: &[u8]) -> CallResult {
         self.core = parse_state::<M>(bytes)?;
+        self.string_c = c_strings(&self.core.strings);
         self.logger
             .log(fmi2OK, Category::Events, "FMU state restored");
         Ok(())

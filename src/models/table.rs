@@ -21,6 +21,7 @@ const fn row(
         start,
         unit,
         description,
+        start_text: "",
         depends_on: &[],
         choices: &[],
     }
@@ -98,6 +99,25 @@ pub const fn parameter(
 /// `v` made tunable: it may also be set in step mode ([`super::Model::set_tunable`]).
 pub const fn tunable(mut v: Variable) -> Variable {
     v.variability = Variability::Tunable;
+    v
+}
+
+/// A fixed String parameter with start value `start`.
+pub const fn text_parameter(
+    name: &'static str,
+    start: &'static str,
+    description: &'static str,
+) -> Variable {
+    let mut v = row(
+        name,
+        Kind::String,
+        Causality::Parameter,
+        Variability::Fixed,
+        None,
+        "",
+        description,
+    );
+    v.start_text = start;
     v
 }
 

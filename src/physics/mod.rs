@@ -8,10 +8,13 @@
 //! * `b = backlash/2` \[m\], the half gap of the dead zone (seed 003, eq. 3).
 pub mod backlash;
 pub mod harmonics;
+pub mod induction_machine;
+pub mod load_law;
 pub mod mesh_force;
 pub mod modal;
 pub mod stiffness;
 pub mod transmission_error;
+pub mod wave_line;
 
 /// Reduced (equivalent) mass of a gear pair on the line of action \[kg\]:
 /// `m_red = 1 / (rb_a^2/J_a + rb_b^2/J_b)` (seed 003, eq. 2: `J1 J2 / (J2 R1^2 + J1 R2^2)`).
