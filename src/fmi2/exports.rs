@@ -353,18 +353,13 @@ pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2String,
+    value: *mut fmi2String,
 ) -> fmi2Status {
-    guard(c, "fmi2GetString", |_| {
-        if nvr == 0 {
-            return Ok(fmi2OK);
-        }
-        // SAFETY: `vr` holds `nvr` elements (FMI contract); only the first is read.
-        let vr = unsafe { In::new(vr, nvr, "vr")? };
-        Err(format!(
-            "fmi2GetString: the model has no String variables (vr {})",
-            vr.get(0)
-        ))
+    guard(c, "fmi2GetString", |inst| {
+        // SAFETY: `vr` holds `nvr` elements and `value` room for `nvr` (FMI contract); they
+        // are read and written one by one as the call gets to them.
+        let (vr, out) = unsafe { (In::new(vr, nvr, "vr")?, Out::new(value, nvr, "value")?) };
+        ok(inst.get_string(vr, out))
     })
 }
 
@@ -373,18 +368,14 @@ pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2String,
+    value: *const fmi2String,
 ) -> fmi2Status {
-    guard(c, "fmi2SetString", |_| {
-        if nvr == 0 {
-            return Ok(fmi2OK);
-        }
-        // SAFETY: `vr` holds `nvr` elements (FMI contract); only the first is read.
-        let vr = unsafe { In::new(vr, nvr, "vr")? };
-        Err(format!(
-            "fmi2SetString: the model has no String variables (vr {})",
-            vr.get(0)
-        ))
+    guard(c, "fmi2SetString", |inst| {
+        // SAFETY: `vr` and `value` hold `nvr` elements (FMI contract), read one by one.
+        let (vr, value) = unsafe { (In::new(vr, nvr, "vr")?, In::new(value, nvr, "value")?) };
+        // SAFETY: each value is NULL or a NUL-terminated string (FMI contract).
+        let text = |i: usize| unsafe { string(value.get(i)) };
+        ok(inst.set_string(vr, &text))
     })
 }
 

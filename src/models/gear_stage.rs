@@ -18,10 +18,11 @@
 //! * `excitation' = -F e' + (dk/dt) g^2/2`, plus `(k+ - k-) g^2/2` at a stiffness jump: the
 //!   work the transmission error and the stiffness variation do on the mesh (0 for constant
 //!   stiffness and no transmission error).
-use super::{table, InputSignal, Kind, Model, ModelError, StepEnd, Variable};
-use crate::integrator::{
-    step_budget, IntegrationError, Integrator, Method, System, HARD_STEP_CAP, MAX_INDICATORS,
+use super::{
+    check_restored, params, step_integrated, table, Driven, InputSignal, Kind, Model, ModelError,
+    StepEnd, Variable,
 };
+use crate::integrator::{Integrator, Method, System, MAX_INDICATORS};
 use crate::physics::backlash::{dead_zone, Contact};
 use crate::physics::harmonics::Harmonics;
 use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
@@ -642,6 +643,8 @@ impl Mesh {
     }
 }
 
+crate::driven_by_field!(Mesh);
+
 impl System<N> for Mesh {
     type Mode = Mode;
 
@@ -760,15 +763,7 @@ fn name(v: u32) -> &'static str {
 }
 
 fn positive(values: &[f64], v: u32) -> Result<f64, ModelError> {
-    let x = param(values, v);
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(ModelError::var(
-            name(v),
-            format!("must be finite and > 0, got {x}"),
-        ))
-    }
+    params::positive(&TABLE, values, v)
 }
 
 /// A tooth count: 1 to [`MAX_TEETH`].
@@ -785,24 +780,11 @@ fn teeth(values: &[f64], v: u32) -> Result<f64, ModelError> {
 }
 
 fn non_negative(values: &[f64], v: u32) -> Result<f64, ModelError> {
-    let x = param(values, v);
-    if x.is_finite() && x >= 0.0 {
-        Ok(x)
-    } else {
-        Err(ModelError::var(
-            name(v),
-            format!("must be finite and >= 0, got {x}"),
-        ))
-    }
+    params::non_negative(&TABLE, values, v)
 }
 
 fn finite(values: &[f64], v: u32) -> Result<f64, ModelError> {
-    let x = param(values, v);
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(ModelError::var(name(v), format!("must be finite, got {x}")))
-    }
+    params::finite(&TABLE, values, v)
 }
 
 fn array<const K: usize>(values: &[f64], base: u32) -> Result<[f64; K], ModelError> {
@@ -945,13 +927,7 @@ impl GearStage {
     /// The ODE system with `inputs`: borrowed when they are the ones it holds (every doStep),
     /// a copy only for outputs read after a new input was set.
     fn system_with(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Mesh> {
-        if InputSignal::all_same(&inputs[..2], &self.sys.inputs) {
-            std::borrow::Cow::Borrowed(&self.sys)
-        } else {
-            let mut sys = self.sys.clone();
-            sys.inputs = [inputs[0], inputs[1]];
-            std::borrow::Cow::Owned(sys)
-        }
+        self.sys.with_inputs(inputs)
     }
 
     fn outputs(&self, inputs: &[InputSignal]) -> [f64; N_OUT] {
@@ -1176,36 +1152,13 @@ impl Model for GearStage {
     }
 
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError> {
-        let target = t + h;
-        let needed = h / self.integ.max_step;
-        if needed > HARD_STEP_CAP as f64 {
-            return Err(ModelError::var(
-                "maxStep",
-                format!("a communication step of {h:e} s needs at least {needed:.3e} internal steps of maxStep = {:e} s, more than the {HARD_STEP_CAP} one fmi2DoStep may take: use shorter communication steps or a larger maxStep", self.integ.max_step),
-            ));
-        }
-        let u = [inputs[0], inputs[1]];
-        let changed = !InputSignal::all_same(&u, &self.sys.inputs);
-        if changed {
-            self.sys.inputs = u;
-            self.integ.rollback(&self.sys, self.t);
-        }
         self.mode_before = self.integ.state_at(self.t).1;
         let t_fast = self.sys.time_scale(self.integ.t, &self.integ.y).0;
-        let budget = step_budget(h, self.integ.max_step, t_fast);
-        let end = match self.integ.advance(&self.sys, target, changed, budget) {
-            Ok(()) => {
-                self.t = target;
-                StepEnd::Complete
-            }
-            Err(IntegrationError::BudgetExhausted { t: reached, steps }) => {
-                self.t = reached;
-                StepEnd::Partial {
-                    t: reached,
-                    reason: format!("{steps} internal steps (the budget for a {h:e} s step at the model's fastest time scale {t_fast:.3e} s) only reached t = {reached} s: the steps are collapsing (forces or speeds out of range, or chattering contact)"),
-                }
-            }
-            Err(e) => return Err(ModelError::msg(format!("integration failed: {e}"))),
+        let (sys, integ) = (&mut self.sys, &mut self.integ);
+        let end = step_integrated(sys, integ, inputs, self.t, t + h, t_fast, "maxStep")?;
+        self.t = match end {
+            StepEnd::Complete => t + h,
+            StepEnd::Partial { t, .. } => t,
         };
         self.out = self.outputs(inputs);
         Ok(end)
@@ -1232,9 +1185,7 @@ impl Model for GearStage {
             .integ
             .restored(&fresh.integ, mode_ok)
             .map_err(|e| bad(&e))?;
-        if !(self.t.is_finite() && self.t <= integ.t + 1e-9 * (1.0 + integ.t.abs())) {
-            return Err(bad("communication time is not covered by the solver state"));
-        }
+        check_restored(&sys.inputs, self.t, integ.t)?;
         if !mode_ok(&self.mode_before, self.t, &integ.state_at(self.t).0) {
             return Err(bad("previous discrete state is not valid"));
         }

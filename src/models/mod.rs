@@ -2,6 +2,10 @@
 //! table of variables, and plugs into the FMI layer through the [`Model`] trait. It knows
 //! the physics and the integrator, never the FMI C API.
 pub mod gear_stage;
+pub mod induction_motor;
+pub mod load;
+pub mod params;
+pub mod shaft;
 
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
@@ -11,6 +15,8 @@ pub enum Kind {
     Real,
     Integer,
     Boolean,
+    /// Text; only as a parameter (value in the instance's string table, not in `values`).
+    String,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,8 +48,10 @@ pub struct Variable {
     pub kind: Kind,
     pub causality: Causality,
     pub variability: Variability,
-    /// Start value (parameters and inputs); Booleans as 0/1.
+    /// Start value (parameters and inputs); Booleans as 0/1. None for Strings.
     pub start: Option<f64>,
+    /// Start value of a String parameter ("" for other kinds).
+    pub start_text: &'static str,
     pub unit: &'static str,
     pub description: &'static str,
     /// For outputs: the inputs (value references) it depends on directly at a communication
@@ -108,10 +116,112 @@ impl InputSignal {
         }
     }
 
+    /// Whether its value, reference time and derivatives are all finite (checked for signals
+    /// read back from an FMU state).
+    pub fn is_finite(&self) -> bool {
+        self.value.is_finite() && self.t_ref.is_finite() && self.der.iter().all(|d| d.is_finite())
+    }
+
     /// [`InputSignal::same_as`] for every signal of two lists.
     pub fn all_same(a: &[InputSignal], b: &[InputSignal]) -> bool {
         a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.same_as(y))
     }
+}
+
+/// An ODE system that holds the input signals of its model (the first `inputs().len()`
+/// inputs of the FMU, in table order).
+pub trait Driven: Clone {
+    fn inputs(&self) -> &[InputSignal];
+    fn inputs_mut(&mut self) -> &mut [InputSignal];
+
+    /// The system with `inputs`: borrowed when they are the ones it holds (every doStep),
+    /// a copy only for outputs read after a new input was set.
+    fn with_inputs(&self, inputs: &[InputSignal]) -> std::borrow::Cow<'_, Self> {
+        let n = self.inputs().len();
+        if InputSignal::all_same(&inputs[..n], self.inputs()) {
+            std::borrow::Cow::Borrowed(self)
+        } else {
+            let mut sys = self.clone();
+            sys.inputs_mut().copy_from_slice(&inputs[..n]);
+            std::borrow::Cow::Owned(sys)
+        }
+    }
+}
+
+/// `impl Driven` for a system type whose input signals are its field `inputs`.
+#[macro_export]
+macro_rules! driven_by_field {
+    ($t:ty) => {
+        impl $crate::models::Driven for $t {
+            fn inputs(&self) -> &[$crate::models::InputSignal] {
+                &self.inputs
+            }
+            fn inputs_mut(&mut self) -> &mut [$crate::models::InputSignal] {
+                &mut self.inputs
+            }
+        }
+    };
+}
+
+/// One doStep of a model integrated by the shared integrator, with bounded work (see
+/// [`crate::integrator::step_budget`]): new inputs roll the integrator back to the model's
+/// time `now`, then it advances to `target`. A step that needs more trial steps than
+/// [`crate::integrator::HARD_STEP_CAP`] at the largest step alone is refused naming
+/// `max_step_var`; one whose budget runs out (from `t_fast`, the model's fastest time scale
+/// \[s\], `INFINITY` if it has none) ends at the last accepted point, [`StepEnd::Partial`].
+/// On `Complete` the integrator has reached `target`; on `Partial { t, .. }` it is at `t`.
+pub fn step_integrated<const N: usize, S>(
+    sys: &mut S,
+    integ: &mut crate::integrator::Integrator<N, S::Mode>,
+    inputs: &[InputSignal],
+    now: f64,
+    target: f64,
+    t_fast: f64,
+    max_step_var: &'static str,
+) -> Result<StepEnd, ModelError>
+where
+    S: Driven + crate::integrator::System<N>,
+{
+    use crate::integrator::{step_budget, IntegrationError, HARD_STEP_CAP};
+    let h = target - now;
+    let needed = h / integ.max_step;
+    if needed > HARD_STEP_CAP as f64 {
+        return Err(ModelError::var(
+            max_step_var,
+            format!("a communication step of {h:e} s needs at least {needed:.3e} internal steps of {max_step_var} = {:e} s, more than the {HARD_STEP_CAP} one fmi2DoStep may take: use shorter communication steps or a larger {max_step_var}", integ.max_step),
+        ));
+    }
+    let n = sys.inputs().len();
+    let changed = !InputSignal::all_same(&inputs[..n], sys.inputs());
+    if changed {
+        sys.inputs_mut().copy_from_slice(&inputs[..n]);
+        integ.rollback(sys, now);
+    }
+    let budget = step_budget(h, integ.max_step, t_fast);
+    match integ.advance(sys, target, changed, budget) {
+        Ok(()) => Ok(StepEnd::Complete),
+        Err(IntegrationError::BudgetExhausted { t: reached, steps }) => Ok(StepEnd::Partial {
+            t: reached,
+            reason: format!("{steps} internal steps (the budget for a {h:e} s step at the model's fastest time scale {t_fast:.3e} s) only reached t = {reached} s: the steps are collapsing (forces or speeds out of range, or chattering contact)"),
+        }),
+        Err(e) => Err(ModelError::msg(format!("integration failed: {e}"))),
+    }
+}
+
+/// Checks for [`Model::restored`]: the input signals a model held are finite, and its
+/// communication time `t` is finite and covered by its solver, which is at `solver_t`.
+pub fn check_restored(inputs: &[InputSignal], t: f64, solver_t: f64) -> Result<(), ModelError> {
+    if !inputs.iter().all(InputSignal::is_finite) {
+        return Err(ModelError::msg(
+            "FMU state refused: solver inputs are not finite",
+        ));
+    }
+    if !(t.is_finite() && t <= solver_t + 1e-9 * (1.0 + solver_t.abs())) {
+        return Err(ModelError::msg(
+            "FMU state refused: communication time is not covered by the solver state",
+        ));
+    }
+    Ok(())
 }
 
 /// A rejected value or failed computation, naming the variable where there is one.
@@ -175,6 +285,19 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         t0: f64,
         tolerance: Option<f64>,
     ) -> Result<Self, ModelError>;
+
+    /// [`Model::initialize`] for models with String parameters: `strings[vr]` holds their
+    /// values (empty for the other rows). The FMI layer calls this one; the default ignores
+    /// the strings.
+    fn initialize_with_strings(
+        values: &[f64],
+        _strings: &[String],
+        inputs: &[InputSignal],
+        t0: f64,
+        tolerance: Option<f64>,
+    ) -> Result<Self, ModelError> {
+        Self::initialize(values, inputs, t0, tolerance)
+    }
 
     /// Advances from `t` to `t + h` with the given inputs. The work is bounded: a model
     /// that cannot reach `t + h` within its step budget stops at the last time it reached
