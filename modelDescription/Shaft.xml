@@ -116,7 +116,7 @@
       <Unknown index="6" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="7" dependencies="1 3 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="8" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="9" dependencies="1 3 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="9" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="10" dependencies="12 13 14 15 16 17 18 19 20"/>
       <Unknown index="11" dependencies="12 13 14 15 16 17 18 19 20"/>
     </InitialUnknowns>

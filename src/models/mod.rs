@@ -348,17 +348,23 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// what their initialization really reads; `tests/python/test_dependencies.py` checks
     /// the declaration against numerical perturbation of the FMU.
     fn initial_dependencies(vr: u32) -> Vec<u32> {
-        let vars = Self::variables();
-        let mut deps: Vec<u32> = vars[vr as usize].depends_on.to_vec();
-        deps.extend(
-            vars.iter()
-                .filter(|v| v.causality == Causality::Parameter)
-                .map(|v| v.vr),
-        );
-        deps.sort_unstable();
-        deps.dedup();
-        deps
+        conservative_initial_dependencies(Self::variables(), vr, &[])
     }
+}
+
+/// The conservative initial dependencies of output `vr`: its step-mode inputs (`depends_on`),
+/// the `extra` knowns, and every parameter; sorted, without repeats.
+pub fn conservative_initial_dependencies(vars: &[Variable], vr: u32, extra: &[u32]) -> Vec<u32> {
+    let mut deps: Vec<u32> = vars[vr as usize].depends_on.to_vec();
+    deps.extend_from_slice(extra);
+    deps.extend(
+        vars.iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .map(|v| v.vr),
+    );
+    deps.sort_unstable();
+    deps.dedup();
+    deps
 }
 
 pub mod table;

@@ -416,6 +416,17 @@ impl Model for Shaft {
         Ok(StepEnd::Complete)
     }
 
+    /// The conservative default, plus the end speeds for `energy.stored`: a wave line starts
+    /// with the speeds varying linearly along it, so it stores their kinetic energy.
+    fn initial_dependencies(v: u32) -> Vec<u32> {
+        let extra: &[u32] = if v == vr::E_STORED {
+            &[vr::W_A, vr::W_B]
+        } else {
+            &[]
+        };
+        super::conservative_initial_dependencies(Self::variables(), v, extra)
+    }
+
     /// Parameters (stiffness, damping, line impedance and travel time) from `fresh`; a wave
     /// line only with buffers that fit them.
     fn restored(self, fresh: Self, _inputs: &[InputSignal]) -> Result<Self, ModelError> {

@@ -108,8 +108,13 @@ def start_of(v, config):
     return float(s) if v.type == "Real" else int(s)
 
 
+# Extra start points where a dependency shows that the defaults and the scenarios hide: the
+# motor's slip depends on frequencyScale only once the rotor turns (at rest it is 1).
+EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0})]}
+
+
 def configs(name):
-    out = [("defaults", 0.01, 1e-4, {})]
+    out = [("defaults", 0.01, 1e-4, {})] + EXTRA_CONFIGS.get(name, [])
     for sc in SCENARIOS.get(name, []):
         stop, step, sv = read_scenario(sc)
         out.append((sc, stop, step, sv))
@@ -187,7 +192,10 @@ def test_declared_dependencies_match_perturbation(fmu):
     try:
         md = r.md
         inputs = [v for v in md.modelVariables if v.causality == "input"]
-        params = [v for v in md.modelVariables if v.causality == "parameter" and v.initial == "exact"]
+        # String parameters (a table file) are not perturbed numerically; they are declared
+        # with every parameter by the conservative default.
+        params = [v for v in md.modelVariables
+                  if v.causality == "parameter" and v.initial == "exact" and v.type != "String"]
         assert {u.variable.name for u in md.initialUnknowns} == {v.name for v in r.outputs}
         for u in md.initialUnknowns:
             assert u.dependencies is not None, f"{u.variable.name}: InitialUnknowns must declare dependencies"

@@ -32,6 +32,17 @@ def unpacked(fmu, tmp_path):
     return tmp_path / "binaries" / "linux64" / f"{name}.so", md.guid
 
 
+def io_args(fmu):
+    """The model's Real inputs at their start values and its first Real output."""
+    md = read_model_description(str(fmu))
+    args = []
+    for v in md.modelVariables:
+        if v.causality == "input" and v.type == "Real":
+            args += ["--in", f"{v.valueReference}={float(v.start or 0.0)!r}"]
+    out = next(v for v in md.modelVariables if v.causality == "output" and v.type == "Real")
+    return args + ["--out", str(out.valueReference)]
+
+
 @pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
 @pytest.mark.parametrize("mode", ["lifecycle", "abuse"])
 def test_every_api_function_is_memcheck_clean(master, fmu, mode, tmp_path):
@@ -40,7 +51,7 @@ def test_every_api_function_is_memcheck_clean(master, fmu, mode, tmp_path):
     r = subprocess.run(
         ["valgrind", "--tool=memcheck", "--error-exitcode=99", "--leak-check=full",
          "--errors-for-leak-kinds=definite", "--track-origins=yes",
-         str(master), str(lib), guid, mode],
+         str(master), str(lib), guid, mode, *io_args(fmu)],
         capture_output=True, text=True, timeout=600,
     )
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
