@@ -68,8 +68,15 @@ pub fn peer_params(c: &Case) -> String {
         .collect()
 }
 
-/// Builds scripts/peer/gear_peer.c (scripts/peer/build) and returns the binary.
+/// Builds scripts/peer/gear_peer.c (scripts/peer/build) and returns the binary. Tests run in
+/// parallel threads: the build runs once per process, so no test executes the binary while
+/// another is still writing it ("Text file busy" on a fresh clone).
 pub fn build_peer() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT.get_or_init(build_peer_once).clone()
+}
+
+fn build_peer_once() -> PathBuf {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let out = Command::new("bash")
         .arg(root.join("scripts/peer/build"))
