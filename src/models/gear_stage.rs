@@ -1156,10 +1156,7 @@ impl Model for GearStage {
         let t_fast = self.sys.time_scale(self.integ.t, &self.integ.y).0;
         let (sys, integ) = (&mut self.sys, &mut self.integ);
         let end = step_integrated(sys, integ, inputs, self.t, t + h, t_fast, "maxStep")?;
-        self.t = match end {
-            StepEnd::Complete => t + h,
-            StepEnd::Partial { t, .. } => t,
-        };
+        self.t = end.reached(t + h);
         self.out = self.outputs(inputs);
         Ok(end)
     }

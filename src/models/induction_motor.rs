@@ -313,10 +313,7 @@ impl Model for InductionMotor {
         let period = TAU / (self.sys.w_rated * inputs[2].at(t).max(1e-300));
         let (sys, integ) = (&mut self.sys, &mut self.integ);
         let end = step_integrated(sys, integ, inputs, self.t, t + h, period, "maxStep")?;
-        self.t = match end {
-            StepEnd::Complete => t + h,
-            StepEnd::Partial { t, .. } => t,
-        };
+        self.t = end.reached(t + h);
         Ok(end)
     }
 

@@ -273,10 +273,7 @@ impl Model for Load {
         params::finite_inputs(&TABLE, inputs)?;
         let (sys, integ) = (&mut self.sys, &mut self.integ);
         let end = step_integrated(sys, integ, inputs, self.t, t + h, f64::INFINITY, "maxStep")?;
-        self.t = match end {
-            StepEnd::Complete => t + h,
-            StepEnd::Partial { t, .. } => t,
-        };
+        self.t = end.reached(t + h);
         Ok(end)
     }
 

@@ -264,6 +264,16 @@ pub enum StepEnd {
     Partial { t: f64, reason: String },
 }
 
+impl StepEnd {
+    /// The local time the step reached, for a step asked to end at `target`.
+    pub fn reached(&self, target: f64) -> f64 {
+        match self {
+            StepEnd::Complete => target,
+            StepEnd::Partial { t, .. } => *t,
+        }
+    }
+}
+
 /// Static information and behaviour of one FMU model.
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Model name and FMI `modelIdentifier`.
