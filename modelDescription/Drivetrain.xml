@@ -493,8 +493,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="stage[1].mesh.stiffnessModel" valueReference="115" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[1].mesh.stiffnessModel" valueReference="115" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="stage[1].mesh.k_mean" valueReference="116" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -773,8 +773,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="stage[2].mesh.stiffnessModel" valueReference="185" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[2].mesh.stiffnessModel" valueReference="185" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 187 -->
     <ScalarVariable name="stage[2].mesh.k_mean" valueReference="186" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -1053,8 +1053,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="stage[3].mesh.stiffnessModel" valueReference="255" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[3].mesh.stiffnessModel" valueReference="255" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 257 -->
     <ScalarVariable name="stage[3].mesh.k_mean" valueReference="256" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -1333,8 +1333,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="stage[4].mesh.stiffnessModel" valueReference="325" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[4].mesh.stiffnessModel" valueReference="325" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 327 -->
     <ScalarVariable name="stage[4].mesh.k_mean" valueReference="326" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -1613,8 +1613,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="stage[5].mesh.stiffnessModel" valueReference="395" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[5].mesh.stiffnessModel" valueReference="395" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 397 -->
     <ScalarVariable name="stage[5].mesh.k_mean" valueReference="396" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -1893,8 +1893,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="stage[6].mesh.stiffnessModel" valueReference="465" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[6].mesh.stiffnessModel" valueReference="465" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 467 -->
     <ScalarVariable name="stage[6].mesh.k_mean" valueReference="466" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -2173,8 +2173,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="stage[7].mesh.stiffnessModel" valueReference="535" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[7].mesh.stiffnessModel" valueReference="535" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 537 -->
     <ScalarVariable name="stage[7].mesh.k_mean" valueReference="536" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -2453,8 +2453,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 606 -->
-    <ScalarVariable name="stage[8].mesh.stiffnessModel" valueReference="605" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="stage[8].mesh.stiffnessModel" valueReference="605" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 607 -->
     <ScalarVariable name="stage[8].mesh.k_mean" valueReference="606" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">

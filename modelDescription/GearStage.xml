@@ -16,6 +16,12 @@
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
+    <Unit name="N.s2/m2"><BaseUnit kg="1" m="-1"/></Unit>
+    <Unit name="N.s3/m3"><BaseUnit kg="1" m="-2" s="1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="m2/s3"><BaseUnit m="2" s="-3"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
@@ -86,7 +92,7 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="energy.excitation" valueReference="15" description="work of transmission error and stiffness variation" causality="output" variability="continuous">
+    <ScalarVariable name="energy.excitation" valueReference="15" description="work of transmission error, stiffness and backlash variation" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 17 -->
@@ -158,8 +164,8 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="mesh.stiffnessModel" valueReference="33" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="2"/>
+    <ScalarVariable name="mesh.stiffnessModel" valueReference="33" description="mesh stiffness model: 1 constant, 2 Fourier, 3 rectangular, 4 trapezoidal, 5 table (mesh.stiffnessTable), 6 Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="mesh.k_mean" valueReference="34" description="mean mesh stiffness (models 1, 2)" causality="parameter" variability="fixed" initial="exact">
@@ -477,6 +483,138 @@
     <ScalarVariable name="bearing_b.y" valueReference="112" description="wheel centre displacement y2 along the line of action" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="mesh.dampingModel" valueReference="113" description="contact damping law: 1 polynomial: (d + k1)*v + 3/2*k2*v^2*sgn(v) + 2*k3*v^3 (linear d*v by default), 2 parabolic in x (Laschet): linear coefficient (d + k1)*(1 + c2*(x/b)^2), 3 exponential in x (Laschet): linear coefficient (d + k1)*exp(c2*|x|/b), 4 restitution (Chou and Yang): chi(e0)*k*|g|*v/max(|v0|, v_min)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="mesh.k1" valueReference="114" description="linear tooth-material damping, added to mesh.d (seed 004)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="mesh.k2" valueReference="115" description="quadratic tooth-material damping: 3/2*k2*v^2*sgn(v) (seed 004)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="mesh.k3" valueReference="116" description="cubic tooth-material damping: 2*k3*v^3 (seed 004)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s3/m3" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="mesh.k1m" valueReference="117" description="linear oil-film damping in the gap, added to mesh.d_gap (seed 004)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="mesh.k2m" valueReference="118" description="quadratic oil-film damping in the gap (seed 004)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="mesh.k3m" valueReference="119" description="cubic oil-film damping in the gap (seed 004)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s3/m3" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="mesh.c2" valueReference="120" description="shape coefficient of the parabolic (&gt;= 0) and exponential damping laws" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="mesh.restitution" valueReference="121" description="coefficient of restitution e0 in (0, 1] (damping model 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.8"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="mesh.v_min" valueReference="122" description="smallest impact speed the restitution damping divides by (damping model 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="mesh.E" valueReference="123" description="Young&apos;s modulus (stiffness model 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="206000000000.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="mesh.nu" valueReference="124" description="Poisson&apos;s ratio, 0 &lt;= nu &lt; 0.5 (stiffness model 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="mesh.toothWidth" valueReference="125" description="tooth thickness (contact line length) w, W = w*rb_b^2 (stiffness model 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="backlash.amplitude[1]" valueReference="126" description="amplitude of the backlash variation A_j sin(o_j*theta + p_j), harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="backlash.amplitude[2]" valueReference="127" description="amplitude of the backlash variation A_j sin(o_j*theta + p_j), harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="backlash.amplitude[3]" valueReference="128" description="amplitude of the backlash variation A_j sin(o_j*theta + p_j), harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="backlash.amplitude[4]" valueReference="129" description="amplitude of the backlash variation A_j sin(o_j*theta + p_j), harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="backlash.order[1]" valueReference="130" description="order per pinion revolution of backlash harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="backlash.order[2]" valueReference="131" description="order per pinion revolution of backlash harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="backlash.order[3]" valueReference="132" description="order per pinion revolution of backlash harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="3.0"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="backlash.order[4]" valueReference="133" description="order per pinion revolution of backlash harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="4.0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="backlash.phase[1]" valueReference="134" description="phase of backlash harmonic 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="backlash.phase[2]" valueReference="135" description="phase of backlash harmonic 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="backlash.phase[3]" valueReference="136" description="phase of backlash harmonic 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="backlash.phase[4]" valueReference="137" description="phase of backlash harmonic 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="backlash.b1" valueReference="138" description="random backlash filter e_r&apos;&apos; + b1*e_r&apos; + b2*e_r = G: coefficient b1 &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="backlash.b2" valueReference="139" description="random backlash filter coefficient b2 &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="100000.0"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="backlash.intensity" valueReference="140" description="white-noise intensity q, E[G(t)G(t&apos;)] = q*delta(t-t&apos;); variance of e_r = q/(2*b1*b2); 0: no random part" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s3" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="backlash.seed" valueReference="141" description="seed of the random backlash generator (PCG-64)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="backlash.noiseStep" valueReference="142" description="time grid of the exactly discretized random backlash (cubic Hermite in between)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="backlash.wearRate" valueReference="143" description="wear: growth of the total backlash per mesh cycle (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="backlash.current" valueReference="144" description="current total backlash 2*b(t) (b0 + wear + harmonics + random part, &gt;= 0)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="backlash.random" valueReference="145" description="random part e_r of the backlash" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -506,34 +644,38 @@
       <Unknown index="111" dependencies=""/>
       <Unknown index="112" dependencies=""/>
       <Unknown index="113" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3" dependencies="40"/>
-      <Unknown index="4" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
+      <Unknown index="4" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="5" dependencies="41"/>
       <Unknown index="6" dependencies="23 24 25 31 32 33 40 41 43 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 102"/>
-      <Unknown index="7" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
-      <Unknown index="8" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
-      <Unknown index="9" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
+      <Unknown index="7" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="8" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="9" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="10" dependencies="25 31 32 33 40 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 102"/>
-      <Unknown index="11" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
-      <Unknown index="12" dependencies="25 26 31 32 33 34 35 36 37 38 39 40 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="13" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
+      <Unknown index="11" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="12" dependencies="25 26 31 32 33 34 35 36 37 38 39 40 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 92 93 94 95 96 97 98 99 100 101 124 125 126"/>
+      <Unknown index="13" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
+      <Unknown index="17" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
-      <Unknown index="86" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
+      <Unknown index="86" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="87" dependencies="25 31 32 33 40 41 43 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 102"/>
       <Unknown index="88" dependencies="25 31 32 33 40 41 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 102"/>
       <Unknown index="89" dependencies="25 31 32 33 40"/>
-      <Unknown index="110" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
-      <Unknown index="111" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
-      <Unknown index="112" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
-      <Unknown index="113" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107"/>
+      <Unknown index="110" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="111" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="112" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="113" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="145" dependencies="25 27 31 32 33 40 41 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="146" dependencies="127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -186,6 +186,39 @@ def mesh_options():
     rows = [l.split("\t") for l in out.strip().splitlines()]
     base = float(rows[0][1])
     return [(n, float(spw), float(spw) / base, int(float(st)), int(float(rhs))) for n, spw, st, rhs in rows]
+# Issue 8 (mesh physics options): each option on the rattle scenario against the default.
+MESH_OPTIONS = {
+    "default (linear damping)": {},
+    "polynomial damping (k2, k3)": {"mesh.k2": 2e4, "mesh.k3": 1e5},
+    "oil film polynomial (k1m..k3m)": {"mesh.k1m": 20.0, "mesh.k2m": 1e3, "mesh.k3m": 1e4},
+    "parabolic damping (model 2)": {"mesh.dampingModel": 2, "mesh.c2": 0.5},
+    "exponential damping (model 3)": {"mesh.dampingModel": 3, "mesh.c2": 0.5},
+    "restitution damping (model 4)": {"mesh.dampingModel": 4, "mesh.restitution": 0.6},
+    "Hertzian stiffness (model 6)": {"mesh.stiffnessModel": 6},
+    "backlash harmonics + wear": {"backlash.amplitude[1]": 2e-5, "backlash.order[1]": 1.0,
+                                  "backlash.wearRate": 1e-10},
+    "random backlash (grid 1e-4 s)": {"backlash.intensity": 2 * 100.0 * 1e5 * 1e-10, "backlash.seed": 1},
+    "random backlash (grid 1e-5 s)": {"backlash.intensity": 2 * 100.0 * 1e5 * 1e-10, "backlash.seed": 1,
+                                      "backlash.noiseStep": 1e-5},
+}
+
+
+def mesh_option_costs():
+    """Simulated seconds per wall second of the rattle scenario (0.1 s, rtol 1e-8, DOPRI5,
+    the model called directly) with each mesh option of issue 8, and the ratio to the default."""
+    base = SCENARIOS["rattle"]
+    rows = []
+    for name, extra in MESH_OPTIONS.items():
+        sc = {**base, "params": {**base["params"], **extra}}
+        path = WORK / f"mesh-option-{len(rows)}.txt"
+        lines = [f"stop_time = {sc['stop']}", f"step = {sc['step']}"]
+        lines += [f"{k} = {v!r}" for k, v in sc["params"].items()]
+        path.write_text("\n".join(lines) + "\n")
+        r1 = run("dopri5", (path, None), sc, 1e-8, 1)
+        r = run("dopri5", (path, None), sc, 1e-8, repeats_for(r1["wall"]))
+        wall = min(r1["wall"], r["wall"])
+        rows.append((name, sc["stop"] / wall, wall, r["steps"], r["impacts"]))
+    return rows
 
 
 def repeats_for(wall):
@@ -300,6 +333,9 @@ def main():
     log("bifurcation sweep of the analysis package (python/gearfmu)")
     sweep_rows = sweep_throughput()
 
+    log("mesh options of issue 8 (damping laws, Hertz, varying backlash) on the rattle scenario")
+    damping_rows = mesh_option_costs()
+
     # ---- report ----
     md = [f"# Work-precision benchmark (scripts/bench, one run)", "",
           f"Machine: {machine()}.", "",
@@ -397,6 +433,14 @@ def main():
         ratio = f"{ours / peer:.3g}" if peer == peer else ""
         pv = f"{peer:.4g}" if peer == peer else ""
         md.append(f"| {mname} | {ours:.4g} | {pname or '-'} | {pv} | {ratio} |")
+    md.append("")
+    md.append("## Mesh options (issue 8): rattle scenario, 0.1 s, rtol 1e-8, DOPRI5, model called directly")
+    md.append("")
+    md.append("| option | simulated s per wall s | cost / default | wall [ms] | steps | impacts |")
+    md.append("|---|---|---|---|---|---|")
+    base_rate = damping_rows[0][1]
+    for name, rate, wall, steps, imp in damping_rows:
+        md.append(f"| {name} | {rate:.4g} | {base_rate / rate:.3g} | {wall * 1e3:.3g} | {steps:.0f} | {imp:.0f} |")
     md.append("")
     md.append(f"Whole scripts/bench run: {time.time() - t_start:.0f} s.")
     OUT.mkdir(exist_ok=True)

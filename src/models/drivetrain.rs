@@ -130,6 +130,9 @@ const fn mesh_map(i: usize) -> VrMap {
         a: b,
         b: b + mv::A_LEN,
         c: b + mv::AB_LEN,
+        // Group D (damping laws, Hertz, varying backlash) is not declared per stage yet:
+        // the stages use its start values.
+        d: None,
     }
 }
 
@@ -609,6 +612,7 @@ impl Train {
                 regime: crate::physics::mesh_force::Regime::Full,
                 seg: 0,
                 impacts: 0,
+                v_impact: 0.0,
             }; MAX_STAGES],
             load_seg: 0,
         });

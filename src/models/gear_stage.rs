@@ -122,7 +122,34 @@ pub mod vr {
     pub const BA_Y: u32 = 110;
     pub const BB_FORCE: u32 = 111;
     pub const BB_Y: u32 = 112;
-    pub const COUNT: u32 = 113;
+    /// Mesh group D (issue 8): damping laws, Hertzian stiffness, time-varying backlash
+    /// ([`crate::models::mesh::mv`] `D_START..D_END`).
+    pub const DAMPING_MODEL: u32 = 113;
+    pub const K1: u32 = 114;
+    pub const K2: u32 = 115;
+    pub const K3: u32 = 116;
+    pub const K1M: u32 = 117;
+    pub const K2M: u32 = 118;
+    pub const K3M: u32 = 119;
+    pub const C2: u32 = 120;
+    pub const RESTITUTION: u32 = 121;
+    pub const V_MIN: u32 = 122;
+    pub const YOUNG: u32 = 123;
+    pub const POISSON: u32 = 124;
+    pub const TOOTH_WIDTH: u32 = 125;
+    pub const BL_AMPLITUDE: u32 = 126;
+    pub const BL_ORDER: u32 = 130;
+    pub const BL_PHASE: u32 = 134;
+    pub const NOISE_B1: u32 = 138;
+    pub const NOISE_B2: u32 = 139;
+    pub const NOISE_INTENSITY: u32 = 140;
+    pub const NOISE_SEED: u32 = 141;
+    pub const NOISE_STEP: u32 = 142;
+    pub const WEAR_RATE: u32 = 143;
+    /// Outputs of the time-varying backlash.
+    pub const BACKLASH_NOW: u32 = 144;
+    pub const BACKLASH_RANDOM: u32 = 145;
+    pub const COUNT: u32 = 146;
 }
 
 /// States of the rigid-bearing model.
@@ -164,6 +191,7 @@ const MESH_MAP: VrMap = VrMap {
     a: vr::Z_A,
     b: vr::K_COS,
     c: vr::FROM_GEOMETRY,
+    d: Some(vr::DAMPING_MODEL),
 };
 /// `solver.method` choices.
 pub const SOLVER_METHODS: &[(i32, &str)] = &[
@@ -206,7 +234,7 @@ static TABLE: [Variable; vr::COUNT as usize] = {
                 "energy.excitation",
                 Real,
                 "J",
-                "work of transmission error and stiffness variation",
+                "work of transmission error, stiffness and backlash variation",
                 &[],
             ),
             output("mesh.contact", Integer, "", "1 drive flank, 0 gap, -1 back flank", &[]),
@@ -279,6 +307,18 @@ static TABLE: [Variable; vr::COUNT as usize] = {
             output("bearing_b.force", Real, "N", "force the wheel bearing carries, c y2 + d y2'", &[]),
             output("bearing_b.y", Real, "m", "wheel centre displacement y2 along the line of action", &[]),
         ],
+        // Issue 8 (appended): damping laws, Hertzian stiffness, time-varying backlash.
+        &crate::mesh_rows_d!(""),
+        &[
+            output(
+                "backlash.current",
+                Real,
+                "m",
+                "current total backlash 2*b(t) (b0 + wear + harmonics + random part, >= 0)",
+                &[],
+            ),
+            output("backlash.random", Real, "m", "random part e_r of the backlash", &[]),
+        ],
     ])
 };
 
@@ -322,6 +362,8 @@ struct Eval {
     a_y1: f64,
     a_y2: f64,
     p_bearings: f64,
+    /// Work rate of a moving backlash on the spring (issue 8, time-varying backlash).
+    p_backlash: f64,
 }
 
 impl Mesh {
@@ -351,7 +393,13 @@ impl Mesh {
     #[inline]
     fn eval<const K: usize>(&self, mode: &Mode, t: f64, y: &St<K>) -> Eval {
         let kin = self.kin(t, y);
-        let MeshForce { k, dk, g, f } = self.mesh.force(mode, &kin);
+        let MeshForce {
+            k,
+            dk,
+            g,
+            f,
+            p_backlash,
+        } = self.mesh.force(mode, &kin);
         let tau_a = self.inputs[0].at(t);
         let tau_b = self.inputs[1].at(t);
         let a_a = (tau_a - self.rb_a * f) * self.inv_j_a;
@@ -385,13 +433,14 @@ impl Mesh {
             a_y1,
             a_y2,
             p_bearings,
+            p_backlash,
         }
     }
 
     fn derivatives<const K: usize>(&self, y: &St<K>, v: &Eval) -> St<K> {
         let p_in = v.tau_a * y[W] + v.tau_b * v.w_b;
         let p_diss = (v.f - v.k * v.g) * v.x_dot;
-        let p_exc = -v.f * v.e_dot + 0.5 * v.dk * v.phase_dot * v.g * v.g;
+        let p_exc = -v.f * v.e_dot + 0.5 * v.dk * v.phase_dot * v.g * v.g + v.p_backlash;
         let mut d = St::<K>::zeros();
         for (i, x) in [y[W], v.a_a, y[DDELTA], v.dd_delta, p_in, p_diss, p_exc]
             .into_iter()
@@ -496,7 +545,9 @@ impl<const K: usize> System<K> for Mesh {
     }
 
     fn step_bound(&self, mode: &Mode, t: f64, y: &St<K>) -> f64 {
-        self.mesh.step_bound(mode, self.theta(t, y).1)
+        self.mesh
+            .step_bound(mode, self.theta(t, y).1)
+            .min(self.mesh.noise_step_bound(t))
     }
 
     fn on_event(&self, mode: &Mode, _fired: usize, t: f64, y: &mut St<K>) -> Mode {
@@ -611,6 +662,9 @@ mod initial {
         ADDENDUM,
         DEDENDUM,
         STIFFNESS_TABLE,
+        YOUNG,
+        POISSON,
+        TOOTH_WIDTH,
     ];
     pub const K_COEFFS: [u32; 16] = range::<16>(K_COS);
     /// Mesh phase: `z_a*theta + phase0`, `theta = phi_a` or `w_ref*t`.
@@ -643,14 +697,37 @@ mod initial {
         BA_C,
         BB_C,
     ];
-    pub const DAMPING: &[u32] = &[D, D_GAP, NO_PULLING];
+    pub const DAMPING: &[u32] = &[
+        D,
+        D_GAP,
+        NO_PULLING,
+        DAMPING_MODEL,
+        K1,
+        K2,
+        K3,
+        K1M,
+        K2M,
+        K3M,
+        C2,
+        RESTITUTION,
+        V_MIN,
+    ];
+    /// Time-varying backlash: harmonics, random part, wear (the half gap at `t0`).
+    pub const BACKLASH_VAR: [u32; 18] = range::<18>(BL_AMPLITUDE);
 }
 
 fn initial_dependencies(v: u32) -> Vec<u32> {
     use initial::*;
     use vr::*;
     let stiffness: Vec<u32> = [STIFFNESS, &K_COEFFS].concat();
-    let deflection: Vec<u32> = [DEFLECTION, PHASE_PARAMS, &stiffness, &TE_PARAMS].concat();
+    let deflection: Vec<u32> = [
+        DEFLECTION,
+        PHASE_PARAMS,
+        &stiffness,
+        &TE_PARAMS,
+        &BACKLASH_VAR,
+    ]
+    .concat();
     // e' = de/dtheta * theta', theta' = w_a (angle-driven) or w_ref.
     let te_rate: Vec<u32> = [&[W_A_START][..], PHASE_PARAMS, &TE_PARAMS].concat();
     let mut d: Vec<u32> = match v {
@@ -669,6 +746,8 @@ fn initial_dependencies(v: u32) -> Vec<u32> {
         // y_i = -+F_s/c_i with startInEquilibrium (y_i' = 0 at the start).
         BA_FORCE | BA_Y | BB_FORCE | BB_Y => deflection,
         E_DISSIPATED | E_INPUT | E_EXCITATION | IMPACTS | STEPS | RHS_EVALS => vec![],
+        BACKLASH_NOW => [&[BACKLASH, W_A_START][..], PHASE_PARAMS, &BACKLASH_VAR].concat(),
+        BACKLASH_RANDOM => BACKLASH_VAR.to_vec(),
         _ => unreachable!("vr {v} is not an output"),
     };
     d.sort_unstable();
@@ -737,6 +816,9 @@ where
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError> {
         self.mode_before = self.integ.state_at(self.t).1;
         let t_fast = self.sys.time_scale(self.integ.t, &self.integ.y).0;
+        self.sys
+            .mesh
+            .prepare_step(self.t, t + h, &|m| name(MESH_MAP.vr(m)))?;
         let (sys, integ) = (&mut self.sys, &mut self.integ);
         let end = step_integrated(sys, integ, inputs, self.t, t + h, t_fast, "maxStep")?;
         self.t = end.reached(t + h);
@@ -746,11 +828,9 @@ where
 
     fn restored(self, fresh: Self, inputs: &[InputSignal]) -> Result<Self, ModelError> {
         let bad = |what: &str| ModelError::msg(format!("FMU state refused: {what}"));
-        let mesh = self
-            .sys
-            .mesh
-            .restored(&fresh.sys.mesh)
-            .ok_or_else(|| bad("excitation phase accumulator is not finite"))?;
+        let mesh = self.sys.mesh.restored(&fresh.sys.mesh).ok_or_else(|| {
+            bad("excitation phase accumulator or backlash variation not valid for these parameters")
+        })?;
         let sys = Mesh {
             inputs: self.sys.inputs,
             mesh,
@@ -791,6 +871,13 @@ where
                 vr::TE_RATE => kin.e_dot,
                 _ => kin.phase,
             };
+        }
+        if v == vr::BACKLASH_NOW {
+            let (y, _) = self.integ.state_at(self.t);
+            return 2.0 * self.sys.kin(self.t, &y).b;
+        }
+        if v == vr::BACKLASH_RANDOM {
+            return self.sys.mesh.backlash_random(self.t);
         }
         if (vr::BA_FORCE..=vr::BB_Y).contains(&v) {
             let (y, _) = self.integ.state_at(self.t);
@@ -973,7 +1060,7 @@ impl Model for GearStage {
                 ));
             }
         }
-        let sys = Mesh {
+        let mut sys = Mesh {
             j_a,
             j_b,
             rb_a,
@@ -987,6 +1074,8 @@ impl Model for GearStage {
             inputs: [inputs[0], inputs[1]],
         };
         let mut y = State::from([phi0, w0, delta_start, ddelta_start, 0.0, 0.0, 0.0]);
+        sys.mesh.start(t0, phi0, w0);
+        sys.mesh.prepare_step(t0, t0, &|m| name(MESH_MAP.vr(m)))?;
         // Static bearing deflections `y1 = -F_s/c1`, `y2 = F_s/c2` (with startInEquilibrium).
         let mut y_bearings = [0.0; 2];
         if param(values, vr::START_EQ) != 0.0 {
@@ -1150,6 +1239,8 @@ impl GearStage {
 mod analysis_tests;
 #[cfg(test)]
 mod bearing_tests;
+#[cfg(test)]
+mod mesh_physics_tests;
 #[cfg(test)]
 pub(crate) mod tests;
 

@@ -8,7 +8,10 @@
 //! * `b = backlash/2` \[m\], the half gap of the dead zone (seed 003, eq. 3).
 pub mod backlash;
 pub mod bearings;
+pub mod damping;
+pub mod filtered_noise;
 pub mod harmonics;
+pub mod hertz;
 pub mod induction_machine;
 pub mod iso6336;
 pub mod load_law;
@@ -17,6 +20,7 @@ pub mod modal;
 pub mod periodic_spline;
 pub mod stiffness;
 pub mod transmission_error;
+pub mod varying_backlash;
 pub mod wave_line;
 
 /// Reduced (equivalent) mass of a gear pair on the line of action \[kg\]:

@@ -75,7 +75,8 @@ def read_scenario(name):
             vals[k] = float(v)
     stop, step = vals.pop("stop_time"), vals.pop("step")
     bools = {"startInEquilibrium", "mesh.noPulling", "bearings.flexible", "mesh.stiffnessFromGeometry"}
-    ints = {"excitation", "mesh.stiffnessModel", "z_a", "z_b", "shaftModel", "waveCells", "law", "polePairs"}
+    ints = {"excitation", "mesh.stiffnessModel", "mesh.dampingModel", "backlash.seed", "z_a", "z_b", "shaftModel",
+            "waveCells", "law", "polePairs"}
     sv = {k: (bool(v) if k in bools else int(v) if k in ints else v) for k, v in vals.items()}
     return stop, step, sv
 

@@ -16,7 +16,7 @@ from fmpy.fmi2 import FMU2Slave
 
 # Scenario per FMU of dist/ (an FMU without one fails the matrix test).
 SCENARIOS = {
-    "GearStage": ["seed003_rated", "rect_rattle", "bearings_rattle"],
+    "GearStage": ["seed003_rated", "rect_rattle", "bearings_rattle", "random_backlash"],
     "Shaft": ["shaft_wave", "shaft_massless"],
     "InductionMotor": ["motor_start"],
     "Load": ["load_ramp", "load_fan"],

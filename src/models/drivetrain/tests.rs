@@ -56,6 +56,7 @@ fn bare_drive(n: usize, shaft_model: f64) -> Vec<f64> {
         a: gvr::Z_A,
         b: gvr::K_COS,
         c: gvr::FROM_GEOMETRY,
+        d: None,
     };
     let mut v = defaults();
     set(&mut v, "n", n as f64);

@@ -16,15 +16,30 @@
 //! [`MeshCoupling::from_params`] validates and builds the mesh from the values, naming the
 //! model's variable in every error. A new mesh option is a row in a macro, an `mv` constant
 //! and its parsing here: every model with a mesh gets it.
+//!
+//! Group D (`mesh_rows_d!`, `mv` 66..97, issue 8) holds the damping laws
+//! ([`crate::physics::damping`]), the Hertzian stiffness ([`crate::physics::hertz`]) and the
+//! time-varying backlash ([`crate::physics::varying_backlash`]). A model whose mesh has a
+//! random backlash part (`backlash.intensity > 0`) must, besides the calls every model makes:
+//! call [`MeshCoupling::start`] once at initialization (grid origin and start angle), call
+//! [`MeshCoupling::prepare_step`] before each integration over `[now, target]` (draws the
+//! noise samples), bound its solver steps by [`MeshCoupling::noise_step_bound`] (steps end on
+//! the noise grid) and add [`MeshForce::p_backlash`] to its excitation power.
 use super::{files, params, ModelError, Variable};
 use crate::integrator::MAX_INDICATORS;
 use crate::physics::backlash::{dead_zone, Contact};
+use crate::physics::damping::{
+    restitution_factor, DampingLaw, DeflectionLaw, Polynomial, Restitution,
+};
+use crate::physics::filtered_noise::{NoiseFilter, NoisePath, MAX_SAMPLES};
 use crate::physics::harmonics::Harmonics;
+use crate::physics::hertz::Hertz;
 use crate::physics::iso6336::{mesh_stiffness, GearPair, MeshStiffness};
 use crate::physics::mesh_force::{classify_regime, regime_indicators, MeshDamping, Regime};
 use crate::physics::static_mesh_force;
 use crate::physics::stiffness::{Stiffness, N_HARMONICS};
 use crate::physics::transmission_error::{TransmissionError, N_TE};
+use crate::physics::varying_backlash::{BacklashVariation, N_BACKLASH_HARMONICS};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -83,16 +98,51 @@ pub mod mv {
     pub const TE_TABLE: u32 = 65;
     /// Rows in groups A, B and C.
     pub const COUNT: u32 = 66;
+    /// Group D (issue 8: damping laws, Hertz, varying backlash), from [`D_START`] on.
+    pub const D_START: u32 = 66;
+    pub const DAMPING_MODEL: u32 = 66;
+    pub const K1: u32 = 67;
+    pub const K2: u32 = 68;
+    pub const K3: u32 = 69;
+    pub const K1M: u32 = 70;
+    pub const K2M: u32 = 71;
+    pub const K3M: u32 = 72;
+    pub const C2: u32 = 73;
+    pub const RESTITUTION: u32 = 74;
+    pub const V_MIN: u32 = 75;
+    pub const YOUNG: u32 = 76;
+    pub const POISSON: u32 = 77;
+    pub const TOOTH_WIDTH: u32 = 78;
+    pub const BL_AMPLITUDE: u32 = 79;
+    pub const BL_ORDER: u32 = 83;
+    pub const BL_PHASE: u32 = 87;
+    pub const NOISE_B1: u32 = 91;
+    pub const NOISE_B2: u32 = 92;
+    pub const NOISE_INTENSITY: u32 = 93;
+    pub const NOISE_SEED: u32 = 94;
+    pub const NOISE_STEP: u32 = 95;
+    pub const WEAR_RATE: u32 = 96;
+    /// Rows in groups A to D.
+    pub const D_END: u32 = 97;
+    pub const D_LEN: u32 = D_END - D_START;
 }
 
-/// Where a model's mesh rows start: group A at `a`, group B at `b`, group C at `c` (value
-/// references).
+/// Where a model's mesh rows start: group A at `a`, group B at `b`, group C at `c`, group D
+/// at `d` (value references). A model without group D rows (`d: None`) gets their start
+/// values: the mesh without those issue-8 options.
 #[derive(Clone, Copy, Debug)]
 pub struct VrMap {
     pub a: u32,
     pub b: u32,
     pub c: u32,
+    pub d: Option<u32>,
 }
+
+/// [`VrMap::vr`] of a group D row in a model that has none.
+pub const NO_ROW: u32 = u32::MAX;
+
+/// Group D rows with their start values, for models without them (`VrMap::d = None`).
+static GROUP_D_DEFAULTS: [Variable; mv::D_LEN as usize] = crate::mesh_rows_d!("");
 
 impl VrMap {
     /// Value reference of mesh row `m` ([`mv`]).
@@ -101,8 +151,13 @@ impl VrMap {
             self.a + m
         } else if m < mv::AB_LEN {
             self.b + (m - mv::A_LEN)
-        } else {
+        } else if m < mv::D_START {
             self.c + (m - mv::AB_LEN)
+        } else {
+            match self.d {
+                Some(d) => d + (m - mv::D_START),
+                None => NO_ROW,
+            }
         }
     }
 }
@@ -122,20 +177,41 @@ impl MeshParams<'_> {
     pub fn vr(&self, m: u32) -> u32 {
         self.map.vr(m)
     }
+    /// The start value of a group C row the model does not have.
+    fn default_of(&self, m: u32) -> Option<f64> {
+        (self.vr(m) == NO_ROW).then(|| {
+            GROUP_D_DEFAULTS[(m - mv::D_START) as usize]
+                .start
+                .unwrap_or(0.0)
+        })
+    }
     pub fn get(&self, m: u32) -> f64 {
-        self.values[self.vr(m) as usize]
+        self.default_of(m)
+            .unwrap_or_else(|| self.values[self.vr(m) as usize])
     }
     pub fn name(&self, m: u32) -> &'static str {
-        self.table[self.vr(m) as usize].name
+        match self.vr(m) {
+            NO_ROW => GROUP_D_DEFAULTS[(m - mv::D_START) as usize].name,
+            v => self.table[v as usize].name,
+        }
     }
     pub fn positive(&self, m: u32) -> Result<f64, ModelError> {
-        params::positive(self.table, self.values, self.vr(m))
+        match self.default_of(m) {
+            Some(d) => Ok(d),
+            None => params::positive(self.table, self.values, self.vr(m)),
+        }
     }
     pub fn non_negative(&self, m: u32) -> Result<f64, ModelError> {
-        params::non_negative(self.table, self.values, self.vr(m))
+        match self.default_of(m) {
+            Some(d) => Ok(d),
+            None => params::non_negative(self.table, self.values, self.vr(m)),
+        }
     }
     pub fn finite(&self, m: u32) -> Result<f64, ModelError> {
-        params::finite(self.table, self.values, self.vr(m))
+        match self.default_of(m) {
+            Some(d) => Ok(d),
+            None => params::finite(self.table, self.values, self.vr(m)),
+        }
     }
     /// A tooth count: 1 to [`MAX_TEETH`].
     pub fn teeth(&self, m: u32) -> Result<f64, ModelError> {
@@ -172,6 +248,9 @@ pub struct Mode {
     /// Stiffness segment (piecewise models).
     pub seg: i64,
     pub impacts: u64,
+    /// Relative velocity `x'` at the last contact onset \[m/s\] (0 before the first one):
+    /// the impact velocity of the restitution damping.
+    pub v_impact: f64,
 }
 
 /// Mesh kinematics at one instant.
@@ -184,6 +263,9 @@ pub struct Kin {
     pub e_dot: f64,
     pub x: f64,
     pub x_dot: f64,
+    /// Half gap `b` \[m\] and its rate \[m/s\] (constant `backlash/2` unless it varies).
+    pub b: f64,
+    pub b_dot: f64,
 }
 
 /// Mesh stiffness, spring deflection and force at one instant.
@@ -196,6 +278,9 @@ pub struct MeshForce {
     pub g: f64,
     /// Mesh force `F` \[N\].
     pub f: f64,
+    /// Power \[W\] a moving gap feeds into the spring, `k*g*(dg/db)*b'` (0 for a constant
+    /// backlash): part of the excitation power.
+    pub p_backlash: f64,
 }
 
 /// The mesh law between a pinion and a wheel: everything but the bodies.
@@ -218,6 +303,10 @@ pub struct MeshCoupling {
     pub n_harmonics: usize,
     /// Largest TE order (for the step bound).
     pub te_max_order: f64,
+    /// Mesh row that sets the largest stiffness (for messages).
+    pub stiffness_row: u32,
+    /// Time-varying backlash (`None`: constant `b`).
+    pub varying: Option<BacklashVariation>,
 }
 
 /// The ISO 6336-1 method B stiffness of the geometry rows ([`crate::physics::iso6336`]) and
@@ -272,6 +361,8 @@ fn build_stiffness(p: &MeshParams) -> Result<Stiffness, ModelError> {
         Some((s, b)) => Ok(s.k_mean(*b)),
         None => p.positive(mv::K_MEAN),
     };
+    // validated whatever the model, so a bad value is reported when it is set
+    let hertz = hertz(p)?;
     match model as i32 {
         1 => Ok(Stiffness::Constant { k: k_mean(p)? }),
         2 => {
@@ -338,11 +429,171 @@ fn build_stiffness(p: &MeshParams) -> Result<Stiffness, ModelError> {
             }
             Ok(Stiffness::Table(sp))
         }
+        6 => {
+            let eps = p.finite(mv::CONTACT_RATIO)?;
+            if !(1.0..2.0).contains(&eps) {
+                return Err(ModelError::var(
+                    p.name(mv::CONTACT_RATIO),
+                    format!("must be in [1, 2), got {eps}"),
+                ));
+            }
+            Ok(hertz.stiffness(eps))
+        }
         _ => Err(ModelError::var(
             p.name(mv::STIFFNESS_MODEL),
-            format!("must be 1, 2, 3, 4 or 5, got {model}"),
+            format!("must be 1, 2, 3, 4, 5 or 6, got {model}"),
         )),
     }
+}
+
+/// Hertzian material and tooth data (validated).
+fn hertz(p: &MeshParams) -> Result<Hertz, ModelError> {
+    let e = p.positive(mv::YOUNG)?;
+    let nu = p.finite(mv::POISSON)?;
+    if !(0.0..0.5).contains(&nu) {
+        return Err(ModelError::var(
+            p.name(mv::POISSON),
+            format!("must be in [0, 0.5), got {nu}"),
+        ));
+    }
+    let width = p.positive(mv::TOOTH_WIDTH)?;
+    Ok(Hertz { e, nu, width })
+}
+
+/// The damping laws of group C on top of the linear `mesh.d`, `mesh.d_gap` (validated).
+fn build_damping(p: &MeshParams, b: f64) -> Result<DampingLaw, ModelError> {
+    let d = p.non_negative(mv::D)?;
+    let d_gap = p.non_negative(mv::D_GAP)?;
+    let nn = |m| p.non_negative(m);
+    let (k1, k2, k3) = (nn(mv::K1)?, nn(mv::K2)?, nn(mv::K3)?);
+    let (k1m, k2m, k3m) = (nn(mv::K1M)?, nn(mv::K2M)?, nn(mv::K3M)?);
+    let c2 = p.finite(mv::C2)?;
+    let e0 = p.finite(mv::RESTITUTION)?;
+    if !(e0 > 0.0 && e0 <= 1.0) {
+        return Err(ModelError::var(
+            p.name(mv::RESTITUTION),
+            format!("coefficient of restitution must be in (0, 1], got {e0}"),
+        ));
+    }
+    let v_min = p.positive(mv::V_MIN)?;
+    // d + 0.0 is d bit for bit: the default law is today's.
+    let mut law = DampingLaw {
+        contact: Polynomial::new(d + k1, k2, k3),
+        shape: DeflectionLaw::Constant,
+        gap: Polynomial::new(d_gap + k1m, k2m, k3m),
+        restitution: None,
+    };
+    let model = p.get(mv::DAMPING_MODEL);
+    let needs_gap = |what: &str| {
+        if b > 0.0 {
+            Ok(1.0 / b)
+        } else {
+            Err(ModelError::var(
+                p.name(mv::DAMPING_MODEL),
+                format!("the {what} law scales with x/b and needs a backlash > 0"),
+            ))
+        }
+    };
+    match model as i32 {
+        1 => {}
+        2 => {
+            if c2 < 0.0 {
+                return Err(ModelError::var(
+                    p.name(mv::C2),
+                    format!("must be >= 0 for the parabolic law (the damping would turn negative), got {c2}"),
+                ));
+            }
+            law.shape = DeflectionLaw::Parabolic {
+                c2,
+                inv_b: needs_gap("parabolic")?,
+            };
+        }
+        3 => {
+            if c2.abs() > 50.0 {
+                return Err(ModelError::var(
+                    p.name(mv::C2),
+                    format!("|c2| must be <= 50 for the exponential law, got {c2}"),
+                ));
+            }
+            law.shape = DeflectionLaw::Exponential {
+                c2,
+                inv_b: needs_gap("exponential")?,
+            };
+        }
+        4 => {
+            law.restitution = Some(Restitution {
+                chi: restitution_factor(e0),
+                v_min,
+            })
+        }
+        _ => {
+            return Err(ModelError::var(
+                p.name(mv::DAMPING_MODEL),
+                format!("must be 1, 2, 3 or 4, got {model}"),
+            ))
+        }
+    }
+    Ok(law)
+}
+
+/// The backlash variation of group C, `None` if there is none (validated).
+fn build_variation(
+    p: &MeshParams,
+    b: f64,
+    z_a: f64,
+) -> Result<Option<BacklashVariation>, ModelError> {
+    const NB: usize = N_BACKLASH_HARMONICS;
+    let amp = p.array::<NB>(mv::BL_AMPLITUDE)?;
+    let order = p.array::<NB>(mv::BL_ORDER)?;
+    let phase = p.array::<NB>(mv::BL_PHASE)?;
+    if let Some(j) = order.iter().position(|o| o.abs() > MAX_TE_ORDER) {
+        return Err(ModelError::var(
+            p.name(mv::BL_ORDER + j as u32),
+            format!(
+                "|order| must be <= {MAX_TE_ORDER:e} per pinion revolution, got {:e}",
+                order[j]
+            ),
+        ));
+    }
+    let wear = p.finite(mv::WEAR_RATE)?;
+    if wear < 0.0 {
+        return Err(ModelError::var(
+            p.name(mv::WEAR_RATE),
+            format!("wear rate must be >= 0 (wear only opens the gap), got {wear}"),
+        ));
+    }
+    let b1 = p.positive(mv::NOISE_B1)?;
+    let b2 = p.positive(mv::NOISE_B2)?;
+    let q = p.non_negative(mv::NOISE_INTENSITY)?;
+    let dt = p.positive(mv::NOISE_STEP)?;
+    if dt < MIN_TIME_SCALE {
+        return Err(ModelError::var(
+            p.name(mv::NOISE_STEP),
+            format!("{dt:e} s is below {MIN_TIME_SCALE:e} s"),
+        ));
+    }
+    let seed = p.get(mv::NOISE_SEED);
+    let amp_sum: f64 = amp.iter().map(|a| a.abs()).sum();
+    if amp_sum == 0.0 && wear == 0.0 && q == 0.0 {
+        return Ok(None);
+    }
+    if b == 0.0 {
+        return Err(ModelError::var(
+            p.name(mv::BACKLASH),
+            "must be > 0 for a time-varying backlash (backlash.amplitude, backlash.wearRate or backlash.intensity set)",
+        ));
+    }
+    if amp_sum >= 2.0 * b {
+        return Err(ModelError::var(
+            p.name(mv::BL_AMPLITUDE),
+            format!("sum of |backlash.amplitude[j]| = {amp_sum:e} m must be < backlash = {:e} m so the gap stays open", 2.0 * b),
+        ));
+    }
+    let noise =
+        (q > 0.0).then(|| NoisePath::new(NoiseFilter { b1, b2, q, dt }, seed as i64 as u64, 0.0));
+    let mut v = BacklashVariation::new(&amp, &order, &phase, z_a, wear, noise);
+    v.seed = seed as i64 as u64;
+    Ok(Some(v))
 }
 
 impl MeshCoupling {
@@ -352,10 +603,10 @@ impl MeshCoupling {
         p.teeth(mv::Z_B)?;
         let b = 0.5 * p.non_negative(mv::BACKLASH)?;
         let damping = MeshDamping {
-            d: p.non_negative(mv::D)?,
-            d_gap: p.non_negative(mv::D_GAP)?,
+            law: build_damping(p, b)?,
             no_pulling: p.get(mv::NO_PULLING) != 0.0,
         };
+        let varying = build_variation(p, b, z_a)?;
         let exc = p.get(mv::EXCITATION);
         if exc != 1.0 && exc != 2.0 {
             return Err(ModelError::var(
@@ -393,6 +644,13 @@ impl MeshCoupling {
         }
         let (stiffness_h, te_h) = (stiffness.harmonics_needed(), te.harmonics_needed());
         let te_max_order = te.max_order();
+        let stiffness_row = match (p.get(mv::STIFFNESS_MODEL) as i32, &stiffness) {
+            // (the choice, not mesh.E: a model without group C rows has no mesh.E row)
+            (6, _) => mv::STIFFNESS_MODEL,
+            (5, _) => mv::STIFFNESS_TABLE,
+            (_, Stiffness::Piecewise(_)) => mv::K_MAX,
+            _ => mv::K_MEAN,
+        };
         Ok(MeshCoupling {
             z_a,
             b,
@@ -406,18 +664,99 @@ impl MeshCoupling {
             te,
             n_harmonics: stiffness_h.max(te_h),
             te_max_order,
+            stiffness_row,
+            varying,
         })
     }
 
+    /// Sets the start of a time-varying backlash: the excitation angle the wear counts from
+    /// and the time grid of the random part (its origin `t0`, first sample drawn from the
+    /// seed). Call once at initialization, after [`MeshCoupling::from_params`].
+    pub fn start(&mut self, t0: f64, phi_a: f64, w_a: f64) {
+        let theta0 = self.theta(t0, phi_a, w_a).0;
+        if let Some(v) = &mut self.varying {
+            v.theta0 = theta0;
+            if let Some(n) = &v.noise {
+                v.noise = Some(NoisePath::new(*n.filter(), v.seed, t0));
+            }
+        }
+    }
+
+    /// Before integrating from the communication point `now` to `target`: forgets the noise
+    /// samples before `now` and draws those up to `target`. `Err` names the grid step if the
+    /// step needs more than [`MAX_SAMPLES`] samples.
+    pub fn prepare_step(
+        &mut self,
+        now: f64,
+        target: f64,
+        names: &dyn Fn(u32) -> &'static str,
+    ) -> Result<(), ModelError> {
+        if let Some(n) = self.varying.as_mut().and_then(|v| v.noise.as_mut()) {
+            n.forget_before(now);
+            if !n.extend_to(target) {
+                return Err(ModelError::var(
+                    names(mv::NOISE_STEP),
+                    format!("a communication step of {:e} s needs more than {MAX_SAMPLES} random backlash samples of {:e} s: use shorter communication steps or a larger grid step", target - now, n.filter().dt),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Largest solver step from `t` \[s\]: to the next point of the random-backlash grid, so
+    /// that every step sees one cubic piece of the noise path (`INFINITY` without noise).
+    #[inline]
+    pub fn noise_step_bound(&self, t: f64) -> f64 {
+        match self.varying.as_ref().and_then(|v| v.noise.as_ref()) {
+            Some(n) => n.to_next_grid(t),
+            None => f64::INFINITY,
+        }
+    }
+
+    /// Half gap `b` \[m\] and its rate at time `t` and excitation angle `theta`.
+    #[inline]
+    pub fn half_gap(&self, t: f64, theta: f64, theta_dot: f64) -> (f64, f64) {
+        match &self.varying {
+            None => (self.b, 0.0),
+            Some(v) => v.half_gap(2.0 * self.b, t, theta, theta_dot),
+        }
+    }
+
+    /// Random part of the backlash `e_r(t)` \[m\] (0 without one).
+    pub fn backlash_random(&self, t: f64) -> f64 {
+        self.varying.as_ref().map_or(0.0, |v| v.random(t))
+    }
+
     /// `fresh` (built from the parameters) with the dynamic part of `self` (the phase
-    /// accumulator of a tuned `w_ref`), for FMU states read back; `None` if it is not finite.
+    /// accumulator of a tuned `w_ref`, the start angle and the noise path of a varying
+    /// backlash), for FMU states read back; `None` if it is not finite or does not belong to
+    /// these parameters.
     pub fn restored(&self, fresh: &MeshCoupling) -> Option<MeshCoupling> {
         if !(self.theta_off.is_finite() && self.t_off.is_finite()) {
             return None;
         }
+        // The backlash variation: the start angle and the noise path (generator and samples)
+        // from the state, checked against the one the parameters give.
+        let mut varying = fresh.varying.clone();
+        match (varying.as_mut(), self.varying.as_ref()) {
+            (None, None) => {}
+            (Some(v), Some(mine)) => {
+                if !mine.theta0.is_finite() {
+                    return None;
+                }
+                v.theta0 = mine.theta0;
+                match (&v.noise, &mine.noise) {
+                    (None, None) => {}
+                    (Some(f), Some(n)) if n.is_consistent(f) => v.noise = Some(n.clone()),
+                    _ => return None,
+                }
+            }
+            _ => return None,
+        }
         Some(MeshCoupling {
             theta_off: self.theta_off,
             t_off: self.t_off,
+            varying,
             ..fresh.clone()
         })
     }
@@ -457,6 +796,7 @@ impl MeshCoupling {
         let h = Harmonics::new(phase, self.n_harmonics);
         let (e, de) = self.te.eval_with(th, &h);
         let e_dot = de * th_dot;
+        let (b, b_dot) = self.half_gap(t, th, th_dot);
         Kin {
             phase,
             phase_dot: self.z_a * th_dot,
@@ -465,6 +805,8 @@ impl MeshCoupling {
             e_dot,
             x: delta - e,
             x_dot: ddelta - e_dot,
+            b,
+            b_dot,
         }
     }
 
@@ -472,20 +814,32 @@ impl MeshCoupling {
     #[inline]
     pub fn force(&self, mode: &Mode, kin: &Kin) -> MeshForce {
         let (k, dk) = self.stiffness.eval_with(mode.seg, kin.phase, &kin.h);
-        let g = dead_zone(mode.contact, kin.x, self.b);
-        let f = self
+        let g = dead_zone(mode.contact, kin.x, kin.b);
+        let fd = self
             .damping
-            .force(mode.contact, mode.regime, k * g, kin.x_dot);
-        MeshForce { k, dk, g, f }
+            .damping_force(mode.contact, kin.x, k, g, kin.x_dot, mode.v_impact);
+        let f = self.damping.force(mode.contact, mode.regime, k * g, fd);
+        let p_backlash = match (&self.varying, mode.contact) {
+            (Some(_), Contact::Drive) => -k * g * kin.b_dot,
+            (Some(_), Contact::Back) => k * g * kin.b_dot,
+            _ => 0.0,
+        };
+        MeshForce {
+            k,
+            dk,
+            g,
+            f,
+            p_backlash,
+        }
     }
 
     fn regime_ind_with(&self, mode: &Mode, contact: Contact, kin: &Kin) -> [f64; 2] {
         let (k, _) = self.stiffness.eval_with(mode.seg, kin.phase, &kin.h);
-        regime_indicators(
-            contact,
-            k * dead_zone(contact, kin.x, self.b),
-            self.damping.d * kin.x_dot,
-        )
+        let g = dead_zone(contact, kin.x, kin.b);
+        let fd = self
+            .damping
+            .damping_force(contact, kin.x, k, g, kin.x_dot, mode.v_impact);
+        regime_indicators(contact, k * g, fd)
     }
 
     /// The mode valid at `kin`, keeping `prev`'s choices wherever they are still valid
@@ -494,7 +848,7 @@ impl MeshCoupling {
     pub fn consistent_mode(&self, prev: Option<&Mode>, kin: &Kin) -> Mode {
         let x = kin.x;
         let phase = kin.phase;
-        let (ed, eb) = (x - self.b, x + self.b);
+        let (ed, eb) = (x - kin.b, x + kin.b);
         let valid = |c: Contact| match c {
             Contact::Drive => ed >= 0.0,
             Contact::Back => eb <= 0.0,
@@ -503,7 +857,12 @@ impl MeshCoupling {
         };
         let contact = match prev {
             Some(p) if valid(p.contact) => p.contact,
-            _ => Contact::classify(x, self.b),
+            // Contact::classify with the current half gap (which may have closed to 0
+            // without the mesh becoming a two-flank one).
+            _ if self.b == 0.0 => Contact::TwoFlank,
+            _ if x > kin.b => Contact::Drive,
+            _ if x < -kin.b => Contact::Back,
+            _ => Contact::Gap,
         };
         let mut seg = prev.map_or_else(|| self.stiffness.segment_of(phase), |p| p.seg);
         if self.stiffness.is_piecewise() {
@@ -518,14 +877,19 @@ impl MeshCoupling {
                 }
             }
         }
-        let impacts = prev.map_or(0, |p| {
-            p.impacts + (p.contact == Contact::Gap && contact.touching()) as u64
-        });
+        let onset = prev.is_some_and(|p| p.contact == Contact::Gap && contact.touching());
+        let impacts = prev.map_or(0, |p| p.impacts + onset as u64);
+        let v_impact = if onset {
+            kin.x_dot
+        } else {
+            prev.map_or(0.0, |p| p.v_impact)
+        };
         let mut m = Mode {
             contact,
             regime: Regime::Full,
             seg,
             impacts,
+            v_impact,
         };
         if self.damping.has_regimes(contact) {
             let ind = self.regime_ind_with(&m, contact, kin);
@@ -554,7 +918,7 @@ impl MeshCoupling {
         } else {
             m.seg == 0
         };
-        contact_ok && regime_ok && seg_ok
+        contact_ok && regime_ok && seg_ok && m.v_impact.is_finite()
     }
 
     /// Fastest time scale of the mesh \[s\] and the parameter that sets it, for a reduced
@@ -582,22 +946,33 @@ impl MeshCoupling {
             Stiffness::Piecewise(_) => 8.0,
             Stiffness::Table(sp) => sp.effective_harmonic(),
         };
-        let stiffness_var = match &self.stiffness {
-            Stiffness::Piecewise(_) => names(mv::K_MAX),
-            Stiffness::Table(_) => names(mv::STIFFNESS_TABLE),
-            _ => names(mv::K_MEAN),
-        };
+        let stiffness_var = names(self.stiffness_row);
+        // Deflection-dependent laws: the coefficient one half gap deep into the contact.
+        let shaped = self.damping.d() * self.damping.law.shape.factor(2.0 * self.b);
+        let noise_dt = self
+            .varying
+            .as_ref()
+            .and_then(|v| v.noise.as_ref())
+            .map_or(f64::INFINITY, |n| n.filter().dt);
         let candidates = [
             (TAU * (m_red / self.k_ref()).sqrt(), stiffness_var),
-            (m_red / self.damping.d, names(mv::D)),
-            (m_red / self.damping.d_gap, names(mv::D_GAP)),
+            (m_red / self.damping.d(), names(mv::D)),
+            (m_red / self.damping.d_gap(), names(mv::D_GAP)),
             (TAU / (n_k * self.z_a * th_dot), speed_var),
             (TAU / (self.te_max_order * th_dot), speed_var),
         ];
-        candidates
+        let mut best = candidates
             .into_iter()
             .filter(|c| !c.0.is_nan())
-            .fold((f64::INFINITY, ""), |a, c| if c.0 < a.0 { c } else { a })
+            .fold((f64::INFINITY, ""), |a, c| if c.0 < a.0 { c } else { a });
+        // Group C rows are named only when they set the scale (a model may not have them;
+        // then they hold their defaults and never do).
+        for (ts, m) in [(m_red / shaped, mv::C2), (noise_dt, mv::NOISE_STEP)] {
+            if ts < best.0 {
+                best = (ts, names(m));
+            }
+        }
+        best
     }
 
     /// Largest stiffness of the mesh \[N/m\].
@@ -616,8 +991,9 @@ impl MeshCoupling {
     pub fn equilibrium(&self, f_s: f64, t0: f64, phi_a: f64, w_a: f64) -> (f64, f64) {
         let phase = self.phase(t0, phi_a, w_a);
         let k0 = self.stiffness.at(phase);
-        let x_eq = f_s / k0 + self.b * f_s.signum() * (f_s != 0.0) as i32 as f64;
         let (th, th_dot) = self.theta(t0, phi_a, w_a);
+        let b = self.half_gap(t0, th, th_dot).0;
+        let x_eq = f_s / k0 + b * f_s.signum() * (f_s != 0.0) as i32 as f64;
         let (e, de) = self.te.eval(th);
         (x_eq + e, de * th_dot)
     }
@@ -649,11 +1025,11 @@ impl MeshCoupling {
         };
         match mode.contact {
             Contact::Gap => {
-                push(self.b - x);
-                push(x + self.b);
+                push(kin.b - x);
+                push(x + kin.b);
             }
-            Contact::Drive => push(x - self.b),
-            Contact::Back => push(-(x + self.b)),
+            Contact::Drive => push(x - kin.b),
+            Contact::Back => push(-(x + kin.b)),
             Contact::TwoFlank => {}
         }
         if self.damping.has_regimes(mode.contact) {
@@ -679,9 +1055,11 @@ impl MeshCoupling {
 
     /// In the gap the solver takes long steps (free flight is smooth), so the contact
     /// indicators are also checked at 3 interior points of each step: a graze of a flank
-    /// inside one step is found unless it lasts less than a quarter step.
+    /// inside one step is found unless it lasts less than a quarter step. The same holds in
+    /// the `noPulling` clamped regime (`F = 0` while the flanks still overlap: free flight
+    /// too), where the teeth may leave the flank and come back within one long step.
     pub fn interior_samples(&self, mode: &Mode) -> usize {
-        if mode.contact == Contact::Gap {
+        if mode.contact == Contact::Gap || mode.regime == Regime::Clamped {
             3
         } else {
             0
@@ -712,7 +1090,7 @@ impl MeshCoupling {
             return 0.0;
         }
         let u = |md: &Mode| {
-            let g = dead_zone(md.contact, kin.x, self.b);
+            let g = dead_zone(md.contact, kin.x, kin.b);
             0.5 * self.stiffness.eval(md.seg, kin.phase).0 * g * g
         };
         u(new) - u(old)

@@ -27,6 +27,14 @@ pub mod defaults {
     /// `c0` (the seed gives no face width).
     pub const X_A: f64 = 0.2;
     pub const FACE_WIDTH: f64 = 0.0265;
+    /// Steel: 206 GPa, Poisson 0.3.
+    pub const YOUNG: f64 = 2.06e11;
+    pub const POISSON: f64 = 0.3;
+    /// Contact line length (face width) of the Hertzian model \[m\].
+    pub const TOOTH_WIDTH: f64 = 0.02;
+    /// Backlash noise filter: natural frequency sqrt(b2) = 316 rad/s (50 Hz), b1 = 100 1/s.
+    pub const NOISE_B1: f64 = 100.0;
+    pub const NOISE_B2: f64 = 1e5;
 }
 
 /// `excitation` choices.
@@ -41,6 +49,29 @@ pub const STIFFNESS_MODELS: &[(i32, &str)] = &[
     (3, "rectangular"),
     (4, "trapezoidal"),
     (5, "table (mesh.stiffnessTable)"),
+    (
+        6,
+        "Hertzian (Chou and Yang): rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs",
+    ),
+];
+/// `mesh.dampingModel` choices (the contact damping law).
+pub const DAMPING_MODELS: &[(i32, &str)] = &[
+    (
+        1,
+        "polynomial: (d + k1)*v + 3/2*k2*v^2*sgn(v) + 2*k3*v^3 (linear d*v by default)",
+    ),
+    (
+        2,
+        "parabolic in x (Laschet): linear coefficient (d + k1)*(1 + c2*(x/b)^2)",
+    ),
+    (
+        3,
+        "exponential in x (Laschet): linear coefficient (d + k1)*exp(c2*|x|/b)",
+    ),
+    (
+        4,
+        "restitution (Chou and Yang): chi(e0)*k*|g|*v/max(|v0|, v_min)",
+    ),
 ];
 
 /// 20 degrees \[rad\].
@@ -282,5 +313,162 @@ macro_rules! mesh_rows_c {
                 "CSV file of a transmission error [m] over one pinion revolution, added to the harmonic terms (rows 'x, e', x spanning one revolution); empty: none",
             ),
         ]
+    }};
+}
+
+/// Group D of the mesh rows (31 rows, issue 8: damping laws, Hertzian stiffness, time-varying
+/// backlash), names prefixed by `$p`. Defaults leave the mesh as without them (linear
+/// damping, no backlash variation).
+#[macro_export]
+macro_rules! mesh_rows_d {
+    ($p:literal) => {{
+        use $crate::models::mesh::rows::{defaults, DAMPING_MODELS};
+        use $crate::models::table::{choice, join, parameter};
+        use $crate::models::Kind::*;
+        join::<31>(&[
+            &[
+                choice(concat!($p, "mesh.dampingModel"), 1, DAMPING_MODELS, "contact damping law"),
+                parameter(
+                    concat!($p, "mesh.k1"),
+                    Real,
+                    0.0,
+                    "N.s/m",
+                    "linear tooth-material damping, added to mesh.d (seed 004)",
+                ),
+                parameter(
+                    concat!($p, "mesh.k2"),
+                    Real,
+                    0.0,
+                    "N.s2/m2",
+                    "quadratic tooth-material damping: 3/2*k2*v^2*sgn(v) (seed 004)",
+                ),
+                parameter(
+                    concat!($p, "mesh.k3"),
+                    Real,
+                    0.0,
+                    "N.s3/m3",
+                    "cubic tooth-material damping: 2*k3*v^3 (seed 004)",
+                ),
+                parameter(
+                    concat!($p, "mesh.k1m"),
+                    Real,
+                    0.0,
+                    "N.s/m",
+                    "linear oil-film damping in the gap, added to mesh.d_gap (seed 004)",
+                ),
+                parameter(
+                    concat!($p, "mesh.k2m"),
+                    Real,
+                    0.0,
+                    "N.s2/m2",
+                    "quadratic oil-film damping in the gap (seed 004)",
+                ),
+                parameter(
+                    concat!($p, "mesh.k3m"),
+                    Real,
+                    0.0,
+                    "N.s3/m3",
+                    "cubic oil-film damping in the gap (seed 004)",
+                ),
+                parameter(
+                    concat!($p, "mesh.c2"),
+                    Real,
+                    0.0,
+                    "1",
+                    "shape coefficient of the parabolic (>= 0) and exponential damping laws",
+                ),
+                parameter(
+                    concat!($p, "mesh.restitution"),
+                    Real,
+                    0.8,
+                    "1",
+                    "coefficient of restitution e0 in (0, 1] (damping model 4)",
+                ),
+                parameter(
+                    concat!($p, "mesh.v_min"),
+                    Real,
+                    1e-3,
+                    "m/s",
+                    "smallest impact speed the restitution damping divides by (damping model 4)",
+                ),
+                parameter(concat!($p, "mesh.E"), Real, defaults::YOUNG, "Pa", "Young's modulus (stiffness model 5)"),
+                parameter(
+                    concat!($p, "mesh.nu"),
+                    Real,
+                    defaults::POISSON,
+                    "1",
+                    "Poisson's ratio, 0 <= nu < 0.5 (stiffness model 5)",
+                ),
+                parameter(
+                    concat!($p, "mesh.toothWidth"),
+                    Real,
+                    defaults::TOOTH_WIDTH,
+                    "m",
+                    "tooth thickness (contact line length) w, W = w*rb_b^2 (stiffness model 5)",
+                ),
+            ],
+            &$crate::indexed!(
+                prefix $p,
+                parameter,
+                "backlash.amplitude",
+                [1 2 3 4],
+                |j| (Real, 0.0, "m"),
+                "amplitude of the backlash variation A_j sin(o_j*theta + p_j), harmonic"
+            ),
+            &$crate::indexed!(
+                prefix $p,
+                parameter,
+                "backlash.order",
+                [1 2 3 4],
+                |j| (Real, j as f64, "1"),
+                "order per pinion revolution of backlash harmonic"
+            ),
+            &$crate::indexed!(
+                prefix $p,
+                parameter,
+                "backlash.phase",
+                [1 2 3 4],
+                |j| (Real, 0.0, "rad"),
+                "phase of backlash harmonic"
+            ),
+            &[
+                parameter(
+                    concat!($p, "backlash.b1"),
+                    Real,
+                    defaults::NOISE_B1,
+                    "1/s",
+                    "random backlash filter e_r'' + b1*e_r' + b2*e_r = G: coefficient b1 > 0",
+                ),
+                parameter(
+                    concat!($p, "backlash.b2"),
+                    Real,
+                    defaults::NOISE_B2,
+                    "1/s2",
+                    "random backlash filter coefficient b2 > 0",
+                ),
+                parameter(
+                    concat!($p, "backlash.intensity"),
+                    Real,
+                    0.0,
+                    "m2/s3",
+                    "white-noise intensity q, E[G(t)G(t')] = q*delta(t-t'); variance of e_r = q/(2*b1*b2); 0: no random part",
+                ),
+                parameter(concat!($p, "backlash.seed"), Integer, 1.0, "", "seed of the random backlash generator (PCG-64)"),
+                parameter(
+                    concat!($p, "backlash.noiseStep"),
+                    Real,
+                    1e-4,
+                    "s",
+                    "time grid of the exactly discretized random backlash (cubic Hermite in between)",
+                ),
+                parameter(
+                    concat!($p, "backlash.wearRate"),
+                    Real,
+                    0.0,
+                    "m",
+                    "wear: growth of the total backlash per mesh cycle (>= 0)",
+                ),
+            ],
+        ])
     }};
 }
