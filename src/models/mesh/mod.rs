@@ -307,6 +307,11 @@ pub struct MeshCoupling {
     pub stiffness_row: u32,
     /// Time-varying backlash (`None`: constant `b`).
     pub varying: Option<BacklashVariation>,
+    /// Grid step of the random backlash \[s\] (`INFINITY` without one), from the parameters.
+    /// Kept apart from `varying` so that no code reads it through the nested `Option`: the
+    /// test LLVM makes of the two niche-packed discriminants reads bytes a `None` leaves
+    /// unwritten, which valgrind memcheck reports (tests/python/test_hostile_master.py).
+    pub noise_dt: f64,
 }
 
 /// The ISO 6336-1 method B stiffness of the geometry rows ([`crate::physics::iso6336`]) and
@@ -541,7 +546,7 @@ fn build_variation(
     p: &MeshParams,
     b: f64,
     z_a: f64,
-) -> Result<Option<BacklashVariation>, ModelError> {
+) -> Result<(Option<BacklashVariation>, f64), ModelError> {
     const NB: usize = N_BACKLASH_HARMONICS;
     let amp = p.array::<NB>(mv::BL_AMPLITUDE)?;
     let order = p.array::<NB>(mv::BL_ORDER)?;
@@ -575,7 +580,7 @@ fn build_variation(
     let seed = p.get(mv::NOISE_SEED);
     let amp_sum: f64 = amp.iter().map(|a| a.abs()).sum();
     if amp_sum == 0.0 && wear == 0.0 && q == 0.0 {
-        return Ok(None);
+        return Ok((None, f64::INFINITY));
     }
     if b == 0.0 {
         return Err(ModelError::var(
@@ -593,7 +598,7 @@ fn build_variation(
         (q > 0.0).then(|| NoisePath::new(NoiseFilter { b1, b2, q, dt }, seed as i64 as u64, 0.0));
     let mut v = BacklashVariation::new(&amp, &order, &phase, z_a, wear, noise);
     v.seed = seed as i64 as u64;
-    Ok(Some(v))
+    Ok((Some(v), if q > 0.0 { dt } else { f64::INFINITY }))
 }
 
 impl MeshCoupling {
@@ -606,7 +611,7 @@ impl MeshCoupling {
             law: build_damping(p, b)?,
             no_pulling: p.get(mv::NO_PULLING) != 0.0,
         };
-        let varying = build_variation(p, b, z_a)?;
+        let (varying, noise_dt) = build_variation(p, b, z_a)?;
         let exc = p.get(mv::EXCITATION);
         if exc != 1.0 && exc != 2.0 {
             return Err(ModelError::var(
@@ -666,6 +671,7 @@ impl MeshCoupling {
             te_max_order,
             stiffness_row,
             varying,
+            noise_dt,
         })
     }
 
@@ -949,11 +955,7 @@ impl MeshCoupling {
         let stiffness_var = names(self.stiffness_row);
         // Deflection-dependent laws: the coefficient one half gap deep into the contact.
         let shaped = self.damping.d() * self.damping.law.shape.factor(2.0 * self.b);
-        let noise_dt = self
-            .varying
-            .as_ref()
-            .and_then(|v| v.noise.as_ref())
-            .map_or(f64::INFINITY, |n| n.filter().dt);
+        let noise_dt = self.noise_dt;
         let candidates = [
             (TAU * (m_red / self.k_ref()).sqrt(), stiffness_var),
             (m_red / self.damping.d(), names(mv::D)),
