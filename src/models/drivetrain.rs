@@ -67,8 +67,8 @@ type State = SVector<f64, N>;
 /// First motor flux state.
 const PSI: usize = 2 * MAX_BODIES;
 
-/// Rows per stage: body rows, mesh groups A, B and C.
-pub const STAGE_ROWS: u32 = 4 + super::mesh::mv::COUNT;
+/// Rows per stage: body rows, mesh groups A, B, C and D.
+pub const STAGE_ROWS: u32 = 4 + super::mesh::mv::D_END;
 /// Rows per shaft.
 pub const SHAFT_ROWS: u32 = 9;
 /// Output rows per stage and per shaft.
@@ -108,7 +108,7 @@ pub mod vr {
     pub const MOTOR: u32 = N_STAGES + 5;
     /// Load rows `load.law` .. `load.J`.
     pub const LOAD: u32 = MOTOR + 9;
-    /// Stage `i` rows at `STAGE + STAGE_ROWS (i-1)`: `J_a, J_b, rb_a, rb_b`, mesh A, mesh B.
+    /// Stage `i` rows at `STAGE + STAGE_ROWS (i-1)`: `J_a, J_b, rb_a, rb_b`, mesh A to D.
     pub const STAGE: u32 = LOAD + 6;
     /// Shaft `j` rows at `SHAFT + SHAFT_ROWS (j-1)`.
     pub const SHAFT: u32 = STAGE + STAGE_ROWS * MAX_STAGES as u32;
@@ -123,6 +123,11 @@ pub const fn stage_base(i: usize) -> u32 {
 pub const fn shaft_base(j: usize) -> u32 {
     vr::SHAFT + SHAFT_ROWS * (j as u32 - 1)
 }
+/// Name of mesh row `m` ([`mv`]) of stage `i + 1` (0-based `i`, as in `Train::meshes`).
+fn mesh_name(i: usize, m: u32) -> &'static str {
+    TABLE[mesh_map(i + 1).vr(m) as usize].name
+}
+
 /// Mesh rows of stage `i`.
 const fn mesh_map(i: usize) -> VrMap {
     let b = stage_base(i) + 4;
@@ -130,9 +135,7 @@ const fn mesh_map(i: usize) -> VrMap {
         a: b,
         b: b + mv::A_LEN,
         c: b + mv::AB_LEN,
-        // Group D (damping laws, Hertz, varying backlash) is not declared per stage yet:
-        // the stages use its start values.
-        d: None,
+        d: Some(b + mv::D_START),
     }
 }
 
@@ -168,6 +171,7 @@ macro_rules! stage_rows {
             &crate::mesh_rows_a!($p),
             &crate::mesh_rows_b!($p),
             &crate::mesh_rows_c!($p),
+            &crate::mesh_rows_d!($p),
         ]
     };
 }
@@ -362,34 +366,42 @@ static TABLE: [Variable; vr::COUNT as usize] =
         s1[1],
         s1[2],
         s1[3],
+        s1[4],
         s2[0],
         s2[1],
         s2[2],
         s2[3],
+        s2[4],
         s3[0],
         s3[1],
         s3[2],
         s3[3],
+        s3[4],
         s4[0],
         s4[1],
         s4[2],
         s4[3],
+        s4[4],
         s5[0],
         s5[1],
         s5[2],
         s5[3],
+        s5[4],
         s6[0],
         s6[1],
         s6[2],
         s6[3],
+        s6[4],
         s7[0],
         s7[1],
         s7[2],
         s7[3],
+        s7[4],
         s8[0],
         s8[1],
         s8[2],
         s8[3],
+        s8[4],
         &crate::shaft_rows!("shaft[1]."),
         &crate::shaft_rows!("shaft[2]."),
         &crate::shaft_rows!("shaft[3]."),
@@ -742,12 +754,15 @@ impl System<N> for Train {
             .unwrap_or(0)
     }
 
-    /// The meshes' bounds at their pinion speeds and the wave shafts' `T_d - 4 dt`.
-    fn step_bound(&self, mode: &TrainMode, _t: f64, y: &State) -> f64 {
+    /// The meshes' bounds at their pinion speeds (and random-backlash grids) and the wave
+    /// shafts' `T_d - 4 dt`.
+    fn step_bound(&self, mode: &TrainMode, t: f64, y: &State) -> f64 {
         let (_, w) = self.kinematics(y);
         let mut b = f64::INFINITY;
         for (i, m) in self.meshes.iter().enumerate() {
-            b = b.min(m.step_bound(&mode.mesh[i], w[self.pinion_dof[i]]));
+            b = b
+                .min(m.step_bound(&mode.mesh[i], w[self.pinion_dof[i]]))
+                .min(m.noise_step_bound(t));
         }
         for l in self.lines.borrow().iter() {
             b = b.min(l.step_bound());
@@ -1148,6 +1163,11 @@ impl Model for Drivetrain {
         }
         let inv_j = j_dof.iter().map(|j| 1.0 / j).collect();
         let kinks = law.breakpoints().into_iter().filter(|&k| k > t0).collect();
+        // A time-varying backlash starts at the start angle 0 and speed of each pinion.
+        for (i, m) in meshes.iter_mut().enumerate() {
+            m.start(t0, 0.0, w_body[1 + 2 * i]);
+            m.prepare_step(t0, t0, &|r| mesh_name(i, r))?;
+        }
         let sys = Train {
             n_stages,
             conns,
@@ -1234,6 +1254,9 @@ impl Model for Drivetrain {
         check_inputs(inputs, t)?;
         self.mode_before = self.integ.state_at(self.t).1;
         let t_fast = self.sys.time_scale(&self.integ.y).0;
+        for (i, m) in self.sys.meshes.iter_mut().enumerate() {
+            m.prepare_step(self.t, t + h, &|r| mesh_name(i, r))?;
+        }
         let (sys, integ) = (&mut self.sys, &mut self.integ);
         let end = step_integrated(sys, integ, inputs, self.t, t + h, t_fast, "maxStep")?;
         self.t = end.reached(t + h);

@@ -27,7 +27,7 @@ def write_table():
         "scenarios in each master (GearStage: `tests/scenarios/seed003_rated.txt`, the seed 003 gear at",
         "rated load with TE and backlash, 0.1 s at a communication step of 1e-4 s; `rect_rattle.txt`,",
         "rectangular stiffness at 5 % load with rattle and Integer/Boolean parameters; `random_backlash.txt`,",
-        "rattle with a seeded random backlash, wear, backlash harmonics and polynomial damping; Shaft:",
+        "rattle on flexible bearings with a seeded random backlash, wear, backlash harmonics and polynomial damping; Shaft:",
         "`shaft_wave.txt`, `shaft_massless.txt`; InductionMotor: `motor_start.txt`; Load: `load_ramp.txt`,",
         "`load_fan.txt`); the outputs of `OUTPUTS` in `tests/python/masters.py` (GearStage:",
         f"{', '.join(OUTPUTS['GearStage'])}) at every communication point are compared with `fmpy.simulate_fmu`",

@@ -56,7 +56,7 @@ fn bare_drive(n: usize, shaft_model: f64) -> Vec<f64> {
         a: gvr::Z_A,
         b: gvr::K_COS,
         c: gvr::FROM_GEOMETRY,
-        d: None,
+        d: Some(gvr::DAMPING_MODEL),
     };
     let mut v = defaults();
     set(&mut v, "n", n as f64);
@@ -64,7 +64,7 @@ fn bare_drive(n: usize, shaft_model: f64) -> Vec<f64> {
     set(&mut v, "load.law", 0.0);
     for i in 1..=n {
         let map = mesh_map(i);
-        for m in 0..mv::COUNT {
+        for m in 0..mv::D_END {
             v[map.vr(m) as usize] = gs[gmap.vr(m) as usize];
         }
         for o in 0..4 {
@@ -81,6 +81,32 @@ fn bare_drive(n: usize, shaft_model: f64) -> Vec<f64> {
 /// wheel carries the driven machine: same mesh force and speeds to 1e-6.
 #[test]
 fn one_stage_with_rigid_shafts_equals_gear_stage() {
+    one_stage_equals_gear_stage(&[]);
+}
+
+/// The same with the issue 8 mesh options of group D set on both (per-stage rows of the
+/// Drivetrain, `stage[1].` + the GearStage name): polynomial and parabolic damping, backlash
+/// harmonics, wear and the seeded random backlash. Equal results show that the Drivetrain
+/// reads its own rows, starts the backlash variation at the pinion's start state and draws
+/// the same noise path on the same grid.
+#[test]
+fn one_stage_with_issue8_mesh_options_equals_gear_stage() {
+    one_stage_equals_gear_stage(&[
+        ("mesh.dampingModel", 2.0),
+        ("mesh.c2", 0.5),
+        ("mesh.k2", 2e4),
+        ("mesh.k1m", 5.0),
+        ("mesh.k3m", 1e5),
+        ("backlash.amplitude[1]", 1e-5),
+        ("backlash.order[1]", 1.0),
+        ("backlash.wearRate", 1e-10),
+        ("backlash.intensity", 2e-3),
+        ("backlash.seed", 7.0),
+        ("backlash.noiseStep", 5e-5),
+    ]);
+}
+
+fn one_stage_equals_gear_stage(mesh_options: &[(&str, f64)]) {
     use crate::models::gear_stage::{vr as gvr, GearStage};
     let (j_m, j_l) = (0.0004, 0.3);
     let mut v = bare_drive(1, 0.0);
@@ -92,6 +118,14 @@ fn one_stage_with_rigid_shafts_equals_gear_stage() {
         .iter()
         .map(|v| v.start.unwrap_or(0.0))
         .collect();
+    for &(name, x) in mesh_options {
+        set(&mut v, &format!("stage[1].{name}"), x);
+        let r = GearStage::variables()
+            .iter()
+            .position(|r| r.name == name)
+            .unwrap_or_else(|| panic!("no GearStage variable {name}"));
+        g[r] = x;
+    }
     g[gvr::J_A as usize] += j_m;
     g[gvr::J_B as usize] += j_l;
     g[gvr::W_A_START as usize] = 150.0;
