@@ -103,3 +103,33 @@ fn drivetrain_do_step_does_not_allocate() {
     assert!(sum.is_finite());
     assert_eq!(n, 0, "{n} heap allocations");
 }
+
+/// With a random backlash (seeded noise drawn per communication step, on flexible bearings)
+/// the step allocates nothing once the sample buffer has grown to one step's worth: the
+/// samples before the communication point are dropped in place, the buffer is reused.
+#[test]
+fn random_backlash_do_step_does_not_allocate_after_the_first_step() {
+    let path = format!(
+        "{}/tests/scenarios/random_backlash.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let c = peer::case(&path);
+    let inputs = c.inputs.clone();
+    let mut m = GearStage::initialize(&c.values, &inputs, 0.0, None).unwrap();
+    m.do_step(&inputs, 0.0, c.step).unwrap();
+    let before = allocs();
+    let (mut sum, mut e_r, mut y_a) = (0.0, 0.0f64, 0.0f64);
+    for i in 1..300 {
+        m.do_step(&inputs, i as f64 * c.step, c.step).unwrap();
+        sum += m.output(vr::FORCE, &inputs);
+        e_r = e_r.max(m.output(vr::BACKLASH_RANDOM, &inputs).abs());
+        y_a = y_a.max(m.output(vr::BA_Y, &inputs).abs());
+    }
+    let n = allocs() - before;
+    assert!(sum.is_finite());
+    assert!(
+        e_r > 1e-6 && y_a > 0.0,
+        "noise {e_r} m, bearing {y_a} m: both on"
+    );
+    assert_eq!(n, 0, "{n} heap allocations");
+}
