@@ -925,19 +925,10 @@ fn natural_frequencies(sys: &Train) -> Result<([f64; N_FREQ], String), ModelErro
 
 fn check_inputs(inputs: &[InputSignal], t: f64) -> Result<(), ModelError> {
     params::finite_inputs(&TABLE, inputs)?;
-    if inputs[2].at(t) < 0.0 {
-        return Err(ModelError::var(
-            "motor.voltageScale",
-            format!("must be >= 0, got {}", inputs[2].at(t)),
-        ));
-    }
-    if inputs[3].at(t) <= 0.0 {
-        return Err(ModelError::var(
-            "motor.frequencyScale",
-            format!("must be > 0, got {}", inputs[3].at(t)),
-        ));
-    }
-    Ok(())
+    super::induction_motor::check_supply(
+        (inputs[2].at(t), TABLE[vr::VOLTAGE as usize].name),
+        (inputs[3].at(t), TABLE[vr::FREQUENCY as usize].name),
+    )
 }
 
 impl Drivetrain {
@@ -1034,8 +1025,7 @@ impl Model for Drivetrain {
         t0: f64,
         tolerance: Option<f64>,
     ) -> Result<Self, ModelError> {
-        let strings: Vec<String> = TABLE.iter().map(|v| v.start_text.to_string()).collect();
-        Self::initialize_with_strings(values, &strings, None, inputs, t0, tolerance)
+        super::initialize_with_start_texts(values, inputs, t0, tolerance)
     }
 
     fn initialize_with_strings(

@@ -1009,8 +1009,7 @@ impl Model for GearStage {
         t0: f64,
         tolerance: Option<f64>,
     ) -> Result<Self, ModelError> {
-        let strings: Vec<String> = TABLE.iter().map(|v| v.start_text.to_string()).collect();
-        Self::initialize_with_strings(values, &strings, None, inputs, t0, tolerance)
+        super::initialize_with_start_texts(values, inputs, t0, tolerance)
     }
 
     fn initialize_with_strings(

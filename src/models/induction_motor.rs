@@ -284,16 +284,25 @@ pub struct InductionMotor {
 
 fn check_inputs(inputs: &[InputSignal], t: f64) -> Result<(), ModelError> {
     params::finite_inputs(&TABLE, inputs)?;
-    if inputs[1].at(t) < 0.0 {
+    check_supply(
+        (inputs[1].at(t), TABLE[vr::VOLTAGE_SCALE as usize].name),
+        (inputs[2].at(t), TABLE[vr::FREQUENCY_SCALE as usize].name),
+    )
+}
+
+/// The supply inputs `(value, name)`: the voltage scale must be >= 0, the frequency scale
+/// > 0 (shared by every model with the dq machine).
+pub fn check_supply(voltage: (f64, &str), frequency: (f64, &str)) -> Result<(), ModelError> {
+    if voltage.0 < 0.0 {
         return Err(ModelError::var(
-            "voltageScale",
-            format!("must be >= 0, got {}", inputs[1].at(t)),
+            voltage.1,
+            format!("must be >= 0, got {}", voltage.0),
         ));
     }
-    if inputs[2].at(t) <= 0.0 {
+    if frequency.0 <= 0.0 {
         return Err(ModelError::var(
-            "frequencyScale",
-            format!("must be > 0, got {}", inputs[2].at(t)),
+            frequency.1,
+            format!("must be > 0, got {}", frequency.0),
         ));
     }
     Ok(())

@@ -390,3 +390,18 @@ pub fn conservative_initial_dependencies(vars: &[Variable], vr: u32, extra: &[u3
 }
 
 pub mod table;
+
+/// [`Model::initialize`] of a model with String parameters: [`Model::initialize_with_strings`]
+/// with every String at its start value and no resources folder.
+pub fn initialize_with_start_texts<M: Model>(
+    values: &[f64],
+    inputs: &[InputSignal],
+    t0: f64,
+    tolerance: Option<f64>,
+) -> Result<M, ModelError> {
+    let strings: Vec<String> = M::variables()
+        .iter()
+        .map(|v| v.start_text.to_string())
+        .collect();
+    M::initialize_with_strings(values, &strings, None, inputs, t0, tolerance)
+}
