@@ -1052,6 +1052,18 @@ impl MeshCoupling {
         }
     }
 
+    /// Whether a flank excursion in the `noPulling` clamped regime changes the dynamics or
+    /// the energy account: gap (oil-film) damping, which acts in the gap but not in the
+    /// clamped regime; restitution damping, which reads the impact speed of the return; or
+    /// a time-varying backlash, whose power counts in contact only.
+    pub fn gap_differs_from_clamped(&self) -> bool {
+        let gap = &self.damping.law.gap;
+        gap.c1 != 0.0
+            || gap.is_nonlinear()
+            || self.damping.law.restitution.is_some()
+            || self.varying.is_some()
+    }
+
     /// Most indicators one mesh pushes.
     pub const MAX_INDICATORS: usize = 6;
 
@@ -1059,9 +1071,14 @@ impl MeshCoupling {
     /// indicators are also checked at 3 interior points of each step: a graze of a flank
     /// inside one step is found unless it lasts less than a quarter step. The same holds in
     /// the `noPulling` clamped regime (`F = 0` while the flanks still overlap: free flight
-    /// too), where the teeth may leave the flank and come back within one long step.
+    /// too), where the teeth may leave the flank and come back within one long step, when
+    /// that excursion changes the force ([`MeshCoupling::gap_differs_from_clamped`]). With
+    /// the default mesh it does not (no gap damping: `F = 0` in both), and the step sequence
+    /// stays that of the model before issue 8, bit for bit.
     pub fn interior_samples(&self, mode: &Mode) -> usize {
-        if mode.contact == Contact::Gap || mode.regime == Regime::Clamped {
+        if mode.contact == Contact::Gap
+            || (mode.regime == Regime::Clamped && self.gap_differs_from_clamped())
+        {
             3
         } else {
             0
