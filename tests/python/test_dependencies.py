@@ -93,7 +93,12 @@ def perturbations(v, x):
         x = int(x)
         lo = int(v.min) if v.min is not None else None
         hi = int(v.max) if v.max is not None else None
-        return [y for y in (x + 1, x - 1) if (lo is None or y >= lo) and (hi is None or y <= hi)]
+        # the neighbours first, then (for a bounded choice) the other values: a neighbour may
+        # be refused for these parameters (a damping law that needs a backlash)
+        near = [x + 1, x - 1]
+        far = list(range(lo, hi + 1)) if lo is not None and hi is not None and hi - lo < 16 else []
+        cand = near + [y for y in far if y not in near and y != x]
+        return [y for y in cand if (lo is None or y >= lo) and (hi is None or y <= hi)]
     x = float(x)
     d = 1e-3 * abs(x) if x != 0 else 1e-6
     return [x + d, x - d]
@@ -110,8 +115,12 @@ def start_of(v, config):
 
 # Extra start points where a dependency shows that the defaults and the scenarios hide: the
 # motor's slip depends on frequencyScale only once the rotor turns (at rest it is 1).
+# The seed 000 drive has no backlash: the backlash variation rows (refused with a zero
+# backlash) are perturbed at a start point with one.
 EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0})],
-                 "Drivetrain": [("running", 0.01, 1e-4, {"w_start": 150.0})]}
+                 "Drivetrain": [("running", 0.01, 1e-4, {"w_start": 150.0}),
+                                ("backlash", 0.01, 1e-4,
+                                 {f"stage[{i}].backlash": 1e-4 for i in range(1, 9)})]}
 
 
 def configs(name):
@@ -122,8 +131,9 @@ def configs(name):
     return out
 
 
-def observe_init(r, config, stop, knowns):
-    """{output name: set of known names} observed in initialization mode."""
+def observe_init(r, config, stop, knowns, perturbed):
+    """{output name: set of known names} observed in initialization mode; the names of the
+    knowns some value near the start was admitted for are added to `perturbed`."""
     r.fresh(config, stop)
     base = r.read()
     seen = {v.name: set() for v in r.outputs}
@@ -141,9 +151,8 @@ def observe_init(r, config, stop, knowns):
                     seen[v.name].add(k.name)
             r.set(k, x0)
             assert r.read() == base, f"setting {k.name} back restores the outputs"
+            perturbed.add(k.name)
             break
-        else:
-            pytest.fail(f"no admissible perturbation of {k.name}")
     return seen
 
 
@@ -202,11 +211,16 @@ def test_declared_dependencies_match_perturbation(fmu):
             assert u.dependencies is not None, f"{u.variable.name}: InitialUnknowns must declare dependencies"
         seen_init = {v.name: set() for v in r.outputs}
         seen_step = {v.name: set() for v in r.outputs}
+        perturbed = set()
         for _, stop, step, config in configs(fmu.stem):
-            for k, s in observe_init(r, config, stop, inputs + params).items():
+            for k, s in observe_init(r, config, stop, inputs + params, perturbed).items():
                 seen_init[k] |= s
             for k, s in observe_step(r, config, stop, step, inputs).items():
                 seen_step[k] |= s
+        # every known is perturbed in at least one configuration (a value may be refused at
+        # one start point: a backlash variation where the backlash is 0)
+        never = sorted({k.name for k in inputs + params} - perturbed)
+        assert not never, f"no admissible perturbation in any configuration of {never}"
         problems = compare(fmu, "initialization", declared(md.initialUnknowns), seen_init, r.outputs, inputs + params)
         problems += compare(fmu, "step", declared(md.outputs), seen_step, r.outputs, inputs)
         assert not problems, "\n".join(problems)
