@@ -77,13 +77,7 @@ fn very_stiff_bearings_converge_to_the_rigid_run() {
 fn energy_balance_closes_with_bearings() {
     let (mut v, u) = loaded();
     with_bearings(&mut v, 1e9);
-    let outs = [
-        vr::E_INPUT,
-        vr::E_EXCITATION,
-        vr::E_DISSIPATED,
-        vr::E_STORED,
-        vr::IMPACTS,
-    ];
+    let outs = super::tests::ENERGY_OUTPUTS;
     let r = run(&v, &u, 0.05, 1e-4, &outs);
     let e0 = GearStage::initialize(&v, &u, 0.0, None)
         .unwrap()

@@ -27,13 +27,7 @@ fn run(v: &[f64], u: &[InputSignal], h: f64, steps: usize, outs: &[u32]) -> Vec<
 /// Largest `|input + excitation - dissipated - (stored - stored0)|` over the run, relative to
 /// the largest energy turnover; and the final dissipated energy.
 fn balance(v: &[f64], u: &[InputSignal]) -> (f64, f64, f64) {
-    let outs = [
-        vr::E_INPUT,
-        vr::E_EXCITATION,
-        vr::E_DISSIPATED,
-        vr::E_STORED,
-        vr::IMPACTS,
-    ];
+    let outs = super::tests::ENERGY_OUTPUTS;
     let r = run(v, u, 1e-4, 600, &outs);
     let s0 = r[0][3];
     let (mut worst, mut turnover) = (0.0f64, 0.0f64);

@@ -1,6 +1,15 @@
 use super::*;
 use crate::physics::backlash::Contact;
 
+/// The energy account of a run, then the impact count (energy-balance tests).
+pub(super) const ENERGY_OUTPUTS: [u32; 5] = [
+    vr::E_INPUT,
+    vr::E_EXCITATION,
+    vr::E_DISSIPATED,
+    vr::E_STORED,
+    vr::IMPACTS,
+];
+
 pub(super) fn defaults() -> Vec<f64> {
     GearStage::variables()
         .iter()
