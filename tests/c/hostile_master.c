@@ -6,7 +6,9 @@
  *   hostile_master LIB GUID cycles N       N x (dlopen, instantiate, step, free, dlclose);
  *                                          prints the resident set size after 10% and at the end
  *   options (after the mode): --in VR=VALUE (repeatable) the inputs set in the lifecycle,
- *   --out VR a Real output (defaults: inputs 0 = 1 and 1 = -1, output 2, as GearStage)
+ *   --out VR a Real output (defaults: inputs 0 = 1 and 1 = -1, output 2, as GearStage),
+ *   --real VR=VALUE, --int VR=VALUE, --bool VR=0|1 (repeatable) parameters set in
+ *   initialization mode of the lifecycle (a model option the run goes through)
  *
  * Run under valgrind memcheck by scripts/memcheck (and a short version by the test suite).
  * Exit status 0 when every call returned a valid status and the checks held. */
@@ -120,6 +122,11 @@ static const char *guid;
 static fmi2ValueReference in_vr[16] = {0, 1};
 static fmi2Real in_value[16] = {1.0, -1.0};
 static size_t n_in = 2;
+/* Parameters of the lifecycle run: (kind 'r', 'i' or 'b', value reference, value). */
+static char par_kind[32];
+static fmi2ValueReference par_vr[32];
+static double par_value[32];
+static size_t n_par = 0;
 static fmi2ValueReference out_vr = 2;
 
 static int valid(fmi2Status s) { return s >= fmi2OK && s <= fmi2Fatal; }
@@ -141,6 +148,14 @@ static void lifecycle(void) {
     fmi2ValueReference *vr = in_vr;
     fmi2Real y[2];
     CHECK(fmi2SetReal(c, in_vr, n_in, in_value) == fmi2OK, "set inputs");
+    for (size_t p = 0; p < n_par; p++) {
+        fmi2Integer iv = (fmi2Integer)par_value[p];
+        fmi2Boolean bv = par_value[p] != 0.0;
+        fmi2Status ps = par_kind[p] == 'r'   ? fmi2SetReal(c, &par_vr[p], 1, &par_value[p])
+                        : par_kind[p] == 'i' ? fmi2SetInteger(c, &par_vr[p], 1, &iv)
+                                             : fmi2SetBoolean(c, &par_vr[p], 1, &bv);
+        CHECK(ps == fmi2OK, "set parameter %u", par_vr[p]);
+    }
     CHECK(fmi2ExitInitializationMode(c) == fmi2OK, "exit init");
     double t = 0.0, h = 1e-4;
     for (int i = 0; i < 20; i++, t += h) {
@@ -316,6 +331,11 @@ int main(int argc, char **argv) {
             if (!custom_in) n_in = 0; /* the first --in replaces the defaults */
             custom_in = 1;
             if (n_in < 16 && sscanf(argv[a + 1], "%u=%lf", &in_vr[n_in], &in_value[n_in]) == 2) n_in++;
+            a++;
+        } else if ((strcmp(argv[a], "--real") == 0 || strcmp(argv[a], "--int") == 0 ||
+                    strcmp(argv[a], "--bool") == 0) && a + 1 < argc) {
+            if (n_par < 32 && sscanf(argv[a + 1], "%u=%lf", &par_vr[n_par], &par_value[n_par]) == 2)
+                par_kind[n_par++] = argv[a][2];
             a++;
         } else if (strcmp(argv[a], "--out") == 0 && a + 1 < argc) {
             out_vr = (fmi2ValueReference)strtoul(argv[a + 1], NULL, 10);

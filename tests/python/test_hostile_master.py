@@ -59,6 +59,45 @@ def test_every_api_function_is_memcheck_clean(master, fmu, mode, tmp_path):
     assert "ERROR SUMMARY: 0 errors" in r.stderr or r.stderr.strip() == "", r.stderr[-2000:]
 
 
+def scenario_args(fmu, scenario):
+    """--real/--int/--bool arguments for the parameters of tests/scenarios/<scenario>.txt."""
+    md = read_model_description(str(fmu))
+    by_name = {v.name: v for v in md.modelVariables}
+    args = []
+    for line in (ROOT / "tests" / "scenarios" / f"{scenario}.txt").read_text().splitlines():
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        k, x = (p.strip() for p in line.split("=", 1))
+        v = by_name.get(k)
+        if v is None or v.causality != "parameter":
+            continue
+        kind = {"Real": "--real", "Integer": "--int", "Boolean": "--bool"}[v.type]
+        args += [kind, f"{v.valueReference}={float(x)!r}"]
+    return args
+
+
+# The issue 8 mesh physics in the lifecycle (every API function, FMU state round trips of the
+# noise generator and sample buffer): random backlash, wear, polynomial damping, bearings.
+ISSUE8 = ["random_backlash", "bearings_rattle"]
+
+
+@pytest.mark.parametrize("scenario", ISSUE8)
+def test_lifecycle_with_the_issue8_mesh_options_is_memcheck_clean(master, scenario, tmp_path):
+    fmu = ROOT / "dist" / "GearStage.fmu"
+    lib, guid = unpacked(fmu, tmp_path)
+    extra = scenario_args(fmu, scenario)
+    assert len(extra) >= 8, "the scenario sets its options"
+    r = subprocess.run(
+        ["valgrind", "--tool=memcheck", "--error-exitcode=99", "--leak-check=full",
+         "--errors-for-leak-kinds=definite", "--track-origins=yes",
+         str(master), str(lib), guid, "lifecycle", *io_args(fmu), *extra],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "lifecycle: 0 failures" in r.stdout
+
+
 @pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
 def test_loading_and_unloading_1000_times_leaks_nothing(master, fmu, tmp_path):
     lib, guid = unpacked(fmu, tmp_path)
