@@ -320,8 +320,10 @@ impl Model for InductionMotor {
         &TABLE
     }
 
-    fn initialize(
+    fn initialize_with_strings(
         values: &[f64],
+        _strings: &[String],
+        _resources: Option<&std::path::Path>,
         inputs: &[InputSignal],
         t0: f64,
         _tolerance: Option<f64>,

@@ -226,15 +226,6 @@ impl Model for Load {
         &TABLE
     }
 
-    fn initialize(
-        values: &[f64],
-        inputs: &[InputSignal],
-        t0: f64,
-        tolerance: Option<f64>,
-    ) -> Result<Self, ModelError> {
-        super::initialize_with_start_texts(values, inputs, t0, tolerance)
-    }
-
     fn initialize_with_strings(
         values: &[f64],
         strings: &[String],

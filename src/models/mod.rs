@@ -289,7 +289,9 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     fn variables() -> &'static [Variable];
 
     /// Builds the model from the parameter values (`values[vr]`) and the inputs at `t0`,
-    /// validating every parameter. `tolerance` is the master's, if it gave one.
+    /// validating every parameter. `tolerance` is the master's, if it gave one. String
+    /// parameters are at their start values: [`Model::initialize_with_strings`] with no
+    /// resources folder.
     ///
     /// Times given to a model are *local*: seconds since the start of the experiment (the FMI
     /// layer subtracts `startTime`), so start times like 1.7e9 s lose no resolution.
@@ -298,22 +300,26 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         inputs: &[InputSignal],
         t0: f64,
         tolerance: Option<f64>,
-    ) -> Result<Self, ModelError>;
+    ) -> Result<Self, ModelError> {
+        let strings: Vec<String> = Self::variables()
+            .iter()
+            .map(|v| v.start_text.to_string())
+            .collect();
+        Self::initialize_with_strings(values, &strings, None, inputs, t0, tolerance)
+    }
 
-    /// [`Model::initialize`] for models with String parameters: `strings[vr]` holds their
-    /// values (empty for the other rows); files they name by a relative path are looked up in
+    /// [`Model::initialize`] with the String parameters: `strings[vr]` holds their values
+    /// (empty for the other rows); files they name by a relative path are looked up in
     /// `resources`, the FMU's resources folder ([`files::resolve`]). The FMI layer calls this
-    /// one; the default ignores the strings.
+    /// one; models without String parameters ignore both.
     fn initialize_with_strings(
         values: &[f64],
-        _strings: &[String],
-        _resources: Option<&std::path::Path>,
+        strings: &[String],
+        resources: Option<&std::path::Path>,
         inputs: &[InputSignal],
         t0: f64,
         tolerance: Option<f64>,
-    ) -> Result<Self, ModelError> {
-        Self::initialize(values, inputs, t0, tolerance)
-    }
+    ) -> Result<Self, ModelError>;
 
     /// Advances from `t` to `t + h` with the given inputs. The work is bounded: a model
     /// that cannot reach `t + h` within its step budget stops at the last time it reached
@@ -390,18 +396,3 @@ pub fn conservative_initial_dependencies(vars: &[Variable], vr: u32, extra: &[u3
 }
 
 pub mod table;
-
-/// [`Model::initialize`] of a model with String parameters: [`Model::initialize_with_strings`]
-/// with every String at its start value and no resources folder.
-pub fn initialize_with_start_texts<M: Model>(
-    values: &[f64],
-    inputs: &[InputSignal],
-    t0: f64,
-    tolerance: Option<f64>,
-) -> Result<M, ModelError> {
-    let strings: Vec<String> = M::variables()
-        .iter()
-        .map(|v| v.start_text.to_string())
-        .collect();
-    M::initialize_with_strings(values, &strings, None, inputs, t0, tolerance)
-}

@@ -388,8 +388,10 @@ impl Model for Shaft {
         &TABLE
     }
 
-    fn initialize(
+    fn initialize_with_strings(
         values: &[f64],
+        _strings: &[String],
+        _resources: Option<&std::path::Path>,
         inputs: &[InputSignal],
         t0: f64,
         _tolerance: Option<f64>,
