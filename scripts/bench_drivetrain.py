@@ -43,23 +43,7 @@ def drive(n):
 
 
 def run_monolithic(params, stop, step):
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    fmu = ROOT / "dist" / "Drivetrain.fmu"
-    md = read_model_description(str(fmu))
-    vr = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier="Drivetrain", instanceName="b")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0, stopTime=stop)
-    s.enterInitializationMode()
-    for k, v in params.items():
-        ref, typ = vr[k]
-        if typ in ("Integer", "Enumeration"):
-            s.setInteger([ref], [int(v)])
-        else:
-            s.setReal([ref], [float(v)])
-    s.exitInitializationMode()
+    s, vr = startup.drivetrain_instance(params, "b", stop)
     t0 = time.perf_counter()
     n = int(round(stop / step))
     for i in range(n):

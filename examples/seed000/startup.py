@@ -201,27 +201,37 @@ def drivetrain_parameters():
     return p
 
 
-def natural_frequencies():
-    """Undamped natural frequencies [Hz] of the linearised drive at mean mesh stiffness, wave
-    shafts exact: the monolithic Drivetrain's natural_frequency[i] (roots of its transcendental
-    equation), read after initialization."""
+def drivetrain_instance(params, name, stop=None):
+    """An instance of dist/Drivetrain.fmu (fmpy FMU2Slave) with `params` set, after
+    ExitInitializationMode; returns (slave, {name: (value reference, type)})."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
     fmu = ROOT / "dist" / "Drivetrain.fmu"
     md = read_model_description(str(fmu))
     vr = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier="Drivetrain", instanceName="nf")
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier="Drivetrain", instanceName=name)
     s.instantiate()
-    s.setupExperiment(startTime=0.0)
+    if stop is None:
+        s.setupExperiment(startTime=0.0)
+    else:
+        s.setupExperiment(startTime=0.0, stopTime=stop)
     s.enterInitializationMode()
-    for k, v in drivetrain_parameters().items():
+    for k, v in params.items():
         ref, typ = vr[k]
         if typ in ("Integer", "Enumeration"):
             s.setInteger([ref], [int(v)])
         else:
             s.setReal([ref], [float(v)])
     s.exitInitializationMode()
+    return s, vr
+
+
+def natural_frequencies():
+    """Undamped natural frequencies [Hz] of the linearised drive at mean mesh stiffness, wave
+    shafts exact: the monolithic Drivetrain's natural_frequency[i] (roots of its transcendental
+    equation), read after initialization."""
+    s, vr = drivetrain_instance(drivetrain_parameters(), "nf")
     f = s.getReal([vr[f"natural_frequency[{i}]"][0] for i in range(1, 17)])
     s.terminate()
     s.freeInstance()
