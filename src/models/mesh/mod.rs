@@ -697,6 +697,9 @@ impl MeshCoupling {
         target: f64,
         names: &dyn Fn(u32) -> &'static str,
     ) -> Result<(), ModelError> {
+        if self.noise_dt == f64::INFINITY {
+            return Ok(()); // no random part (and no read through the nested Option)
+        }
         if let Some(n) = self.varying.as_mut().and_then(|v| v.noise.as_mut()) {
             n.forget_before(now);
             if !n.extend_to(target) {
@@ -713,6 +716,9 @@ impl MeshCoupling {
     /// that every step sees one cubic piece of the noise path (`INFINITY` without noise).
     #[inline]
     pub fn noise_step_bound(&self, t: f64) -> f64 {
+        if self.noise_dt == f64::INFINITY {
+            return f64::INFINITY;
+        }
         match self.varying.as_ref().and_then(|v| v.noise.as_ref()) {
             Some(n) => n.to_next_grid(t),
             None => f64::INFINITY,
