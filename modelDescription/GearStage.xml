@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearStage" guid="{5b0e3c2a-9f1d-4c6e-8a7b-3d2f1e0c9a01}" description="Spur-gear stage: backlash, time-varying mesh stiffness, transmission error and mesh damping" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearStage" guid="{5b0e3c2a-9f1d-4c6e-8a7b-3d2f1e0c9a01}" description="Spur-gear stage: backlash, time-varying mesh stiffness, transmission error and mesh damping" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="GearStage" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="GearStage" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -24,6 +25,8 @@
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
     <Unit name="m2/s3"><BaseUnit m="2" s="-3"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
@@ -657,6 +660,94 @@
     <ScalarVariable name="flange_b.tau_line" valueReference="155" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="state.phi_a" valueReference="156" description="pinion angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="state.w_a" valueReference="157" description="pinion speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="100.0"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="state.delta" valueReference="158" description="mesh deflection rb_a*phi_a - rb_b*phi_b along the line of action" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="state.delta_dot" valueReference="159" description="rate of the mesh deflection" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="state.E_input" valueReference="160" description="work of the flange torques (energy.input)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J" nominal="1000.0"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="state.E_dissipated" valueReference="161" description="energy dissipated by the mesh damping (energy.dissipated)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J" nominal="1000.0"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="state.E_excitation" valueReference="162" description="work of the transmission error and the stiffness variation (energy.excitation)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J" nominal="1000.0"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="state.y1" valueReference="163" description="pinion centre displacement along the line of action (flexible bearings; else 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="state.y1_dot" valueReference="164" description="pinion centre velocity (flexible bearings; else 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="state.y2" valueReference="165" description="wheel centre displacement along the line of action (flexible bearings; else 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="state.y2_dot" valueReference="166" description="wheel centre velocity (flexible bearings; else 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="der(state.phi_a)" valueReference="167" description="time derivative of state.phi_a" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="157"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="der(state.w_a)" valueReference="168" description="time derivative of state.w_a" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="158"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="der(state.delta)" valueReference="169" description="time derivative of state.delta" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="159"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="der(state.delta_dot)" valueReference="170" description="time derivative of state.delta_dot" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="160"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="der(state.E_input)" valueReference="171" description="time derivative of state.E_input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="161"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="der(state.E_dissipated)" valueReference="172" description="time derivative of state.E_dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="162"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="der(state.E_excitation)" valueReference="173" description="time derivative of state.E_excitation" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="163"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="der(state.y1)" valueReference="174" description="time derivative of state.y1" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="164"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="der(state.y1_dot)" valueReference="175" description="time derivative of state.y1_dot" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="165"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="der(state.y2)" valueReference="176" description="time derivative of state.y2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="166"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="der(state.y2_dot)" valueReference="177" description="time derivative of state.y2_dot" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="167"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -691,6 +782,19 @@
       <Unknown index="151" dependencies="1 148 150" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="156" dependencies="2 153 155" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="168" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="169" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="170" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="171" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="172" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="173" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="174" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="175" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="176" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="177" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="178" dependencies="1 2 148 149 150 153 154 155 157 158 159 160 161 162 163 164 165 166 167"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3" dependencies="40"/>
       <Unknown index="4" dependencies="1 2 21 22 23 24 25 26 27 31 32 33 34 35 36 37 38 39 40 41 42 43 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 92 93 94 95 96 97 98 99 100 101 102 103 104 107 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 150 152 153 155"/>
@@ -722,6 +826,28 @@
       <Unknown index="146" dependencies="127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="151" dependencies="1 41 147 148 150"/>
       <Unknown index="156" dependencies="2 23 24 25 31 32 33 40 41 43 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 102 152 153 155"/>
+      <Unknown index="157" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="158" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="159" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="160" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="161" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="162" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="163" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="164" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="165" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="166" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="167" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="168" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="169" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="170" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="171" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="172" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="173" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="174" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="175" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="176" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="177" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
+      <Unknown index="178" dependencies="1 2 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 147 148 149 150 152 153 154 155"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

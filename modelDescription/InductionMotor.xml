@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="InductionMotor" guid="{3c9a5e21-8f4b-4d7c-a2e6-5b1d0f9c8a03}" description="Squirrel-cage induction motor on a stiff grid: fifth-order dq model with rotor inertia" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="InductionMotor" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="InductionMotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -16,6 +17,7 @@
     <Unit name="V"><BaseUnit kg="1" m="2" s="-3" A="-1"/></Unit>
     <Unit name="A"><BaseUnit A="1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="Wb"><BaseUnit kg="1" m="2" s="-2" A="-1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
@@ -133,6 +135,54 @@
     <ScalarVariable name="flange.tau_line" valueReference="26" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="state.psi_qs" valueReference="27" description="stator flux linkage, q axis (synchronous frame)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Wb" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="state.psi_ds" valueReference="28" description="stator flux linkage, d axis" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Wb" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="state.psi_qr" valueReference="29" description="rotor flux linkage, q axis" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Wb" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="state.psi_dr" valueReference="30" description="rotor flux linkage, d axis" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Wb" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="state.w" valueReference="31" description="rotor speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="100.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="state.phi" valueReference="32" description="rotor angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="der(state.psi_qs)" valueReference="33" description="time derivative of state.psi_qs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" derivative="28"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="der(state.psi_ds)" valueReference="34" description="time derivative of state.psi_ds" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" derivative="29"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="der(state.psi_qr)" valueReference="35" description="time derivative of state.psi_qr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" derivative="30"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="der(state.psi_dr)" valueReference="36" description="time derivative of state.psi_dr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" derivative="31"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="der(state.w)" valueReference="37" description="time derivative of state.w" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="32"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="der(state.phi)" valueReference="38" description="time derivative of state.phi" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="33"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -144,6 +194,14 @@
       <Unknown index="9" dependencies="3" dependenciesKind="dependent"/>
       <Unknown index="27" dependencies="1 24 26" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="34" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
+      <Unknown index="35" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
+      <Unknown index="36" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
+      <Unknown index="37" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
+      <Unknown index="38" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
+      <Unknown index="39" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
       <Unknown index="5" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
@@ -152,6 +210,18 @@
       <Unknown index="8" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
       <Unknown index="9" dependencies="3 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
       <Unknown index="27" dependencies="1 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 26"/>
+      <Unknown index="28" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="29" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="30" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="31" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="32" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="33" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="34" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="35" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="36" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="37" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="38" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="39" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="Load" guid="{9e2b7c44-1d6f-4a3e-b8c5-7f0a2d1e6b04}" description="Driven machine: rotor inertia with a constant, ramp, fan/pump or tabulated load torque" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Load" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Load" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -105,6 +106,22 @@
     <ScalarVariable name="flange.tau_line" valueReference="20" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="state.phi" valueReference="21" description="rotor angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="1.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="state.w" valueReference="22" description="rotor speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="100.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="der(state.phi)" valueReference="23" description="time derivative of state.phi" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="22"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="der(state.w)" valueReference="24" description="time derivative of state.w" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="23"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -114,12 +131,20 @@
       <Unknown index="6" dependencies="2" dependenciesKind="dependent"/>
       <Unknown index="21" dependencies="1 18 20" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="24" dependencies="1 2 18 19 20 22 23"/>
+      <Unknown index="25" dependencies="1 2 18 19 20 22 23"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3" dependencies="7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="4" dependencies="7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="5" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 20"/>
       <Unknown index="6" dependencies="2 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="21" dependencies="1 7 8 9 10 11 12 13 14 15 16 17 18 20"/>
+      <Unknown index="22" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="23" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="24" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="25" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

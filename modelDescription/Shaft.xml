@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="Shaft" guid="{7d4e1f60-2b3a-4c8d-9e5f-1a2b3c4d5e02}" description="Torsional shaft: massless spring-damper or distributed elastic shaft by the wave (d&apos;Alembert) method" generationTool="gearfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Shaft" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -13,6 +14,7 @@
     <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
@@ -138,6 +140,22 @@
     <ScalarVariable name="tlmSlope" valueReference="28" description="TLM: exchange the waves with their slopes (connect flange_x.c_rate to the flanges&apos; c_rate: second order, higher without damper); false: held at their means over each step (c and Zc only: second order without damper, first with)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="state.E_input" valueReference="29" description="work done on the shaft by its ends (energy.input)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J" nominal="1000.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="state.E_dissipated" valueReference="30" description="energy dissipated by the damper d (energy.dissipated)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J" nominal="1000.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="der(state.E_input)" valueReference="31" description="time derivative of state.E_input" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="30"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="der(state.E_dissipated)" valueReference="32" description="time derivative of state.E_dissipated" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="31"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -155,6 +173,10 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="32" dependencies="1 2 3 4 30 31"/>
+      <Unknown index="33" dependencies="1 2 3 4 30 31"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="5" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
       <Unknown index="6" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
@@ -169,6 +191,10 @@
       <Unknown index="26" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
       <Unknown index="27" dependencies="2 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
       <Unknown index="28" dependencies="12 13 14 15 16 17 18 19 20 21 22 29"/>
+      <Unknown index="30" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
+      <Unknown index="31" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
+      <Unknown index="32" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
+      <Unknown index="33" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,7 +1,8 @@
-//! Compile-time check of the hand-written FMI 2.0 C types and of all 34 exported functions
+//! Compile-time check of the hand-written FMI 2.0 C types and of all 44 exported functions
 //! against `fmi-sys`'s bindgen output of the official headers. A mismatch fails to compile.
 use fmi_sys::fmi2 as sys;
 use gearfmu::fmi2::exports::*;
+use gearfmu::fmi2::exports_me::*;
 use gearfmu::fmi2::types as t;
 
 /// Each exported function coerces to the header's function-pointer typedef.
@@ -51,6 +52,18 @@ const SIGNATURES: () = {
     let _: sys::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
     let _: sys::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
     let _: sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+    // Model Exchange; the event-info struct is our own #[repr(C)] type (layout checked below).
+    let _: sys::fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
+    let _: unsafe extern "C" fn(sys::fmi2Component, *mut t::fmi2EventInfo) -> sys::fmi2Status =
+        fmi2NewDiscreteStates;
+    let _: sys::fmi2EnterContinuousTimeModeTYPE = Some(fmi2EnterContinuousTimeMode);
+    let _: sys::fmi2CompletedIntegratorStepTYPE = Some(fmi2CompletedIntegratorStep);
+    let _: sys::fmi2SetTimeTYPE = Some(fmi2SetTime);
+    let _: sys::fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
+    let _: sys::fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
+    let _: sys::fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
+    let _: sys::fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
+    let _: sys::fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
 };
 
 /// Identity functions compile only if our alias and the header's are the same type.
@@ -112,10 +125,22 @@ fn enum_values_and_callback_struct_layout_match_the_headers() {
         std::mem::offset_of!(t::fmi2CallbackFunctions, stepFinished),
         std::mem::offset_of!(sys::fmi2CallbackFunctions, stepFinished)
     );
+    assert_eq!(
+        std::mem::size_of::<t::fmi2EventInfo>(),
+        std::mem::size_of::<sys::fmi2EventInfo>()
+    );
+    assert_eq!(
+        std::mem::offset_of!(t::fmi2EventInfo, nextEventTime),
+        std::mem::offset_of!(sys::fmi2EventInfo, nextEventTime)
+    );
+    assert_eq!(
+        std::mem::offset_of!(t::fmi2EventInfo, valuesOfContinuousStatesChanged),
+        std::mem::offset_of!(sys::fmi2EventInfo, valuesOfContinuousStatesChanged)
+    );
 }
 
 #[test]
-fn the_shared_library_exports_exactly_the_34_functions() {
+fn the_shared_library_exports_exactly_the_44_functions() {
     let lib = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/release/libgearfmu.so");
     if !lib.exists() {
         panic!("build the release library first (scripts/build-fmus)");
@@ -132,5 +157,5 @@ fn the_shared_library_exports_exactly_the_34_functions() {
         .collect();
     syms.sort();
     syms.dedup();
-    assert_eq!(syms.len(), 34, "{syms:?}");
+    assert_eq!(syms.len(), 44, "{syms:?}");
 }

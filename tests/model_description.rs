@@ -20,8 +20,10 @@ struct XmlVar {
 struct Parsed {
     root: HashMap<String, String>,
     cosim: HashMap<String, String>,
+    me: HashMap<String, String>,
     vars: Vec<XmlVar>,
     outputs: Vec<HashMap<String, String>>,
+    derivatives: Vec<HashMap<String, String>>,
     initial_unknowns: Vec<HashMap<String, String>>,
     categories: Vec<String>,
 }
@@ -51,6 +53,7 @@ fn parse(xml: &str) -> Parsed {
                 match name.as_str() {
                     "fmiModelDescription" => p.root = a,
                     "CoSimulation" => p.cosim = a,
+                    "ModelExchange" => p.me = a,
                     "ScalarVariable" => p.vars.push(XmlVar {
                         attrs: a,
                         ..Default::default()
@@ -61,8 +64,11 @@ fn parse(xml: &str) -> Parsed {
                         v.elem_attrs = a;
                     }
                     "Category" => p.categories.push(a["name"].clone()),
-                    "Outputs" | "InitialUnknowns" | "ModelVariables" => section = name,
+                    "Outputs" | "Derivatives" | "InitialUnknowns" | "ModelVariables" => {
+                        section = name
+                    }
                     "Unknown" if section == "Outputs" => p.outputs.push(a),
+                    "Unknown" if section == "Derivatives" => p.derivatives.push(a),
                     "Unknown" if section == "InitialUnknowns" => p.initial_unknowns.push(a),
                     _ => {}
                 }
@@ -100,7 +106,10 @@ fn check_model<M: Model>() {
         p.categories,
         ["logEvents", "logStatusWarning", "logStatusError", "logAll"]
     );
-    assert_eq!(p.vars.len(), table.len());
+    let states = M::me_states();
+    let nx = states.len();
+    assert_eq!(p.vars.len(), table.len() + 2 * nx);
+    check_model_exchange::<M>(&p);
     // Admissible ranges: min/max of every settable number as the table declares them.
     for (x, v) in p.vars.iter().zip(table) {
         let declared = x.elem_attrs.get("min").zip(x.elem_attrs.get("max"));
@@ -188,7 +197,7 @@ fn check_model<M: Model>() {
         .filter(|v| v.causality == Causality::Output)
         .collect();
     assert_eq!(p.outputs.len(), outputs.len());
-    assert_eq!(p.initial_unknowns.len(), outputs.len());
+    assert_eq!(p.initial_unknowns.len(), outputs.len() + 2 * nx);
     for ((u, iu), v) in p.outputs.iter().zip(&p.initial_unknowns).zip(&outputs) {
         assert_eq!(u["index"].parse::<usize>().unwrap(), index_of[&v.vr]);
         assert_eq!(iu["index"], u["index"]);
@@ -234,6 +243,63 @@ fn check_model<M: Model>() {
         model_description::<M>(),
         "regenerate with cargo run --bin write-model-descriptions"
     );
+}
+
+/// The Model Exchange part: the interface's attributes, the state and derivative variables
+/// after the table (`state.<name>`, `der(state.<name>)` with `derivative` pointing at its
+/// state), `<Derivatives>` in state order with the model's declared dependencies, and the
+/// states and derivatives as initial unknowns after the outputs.
+fn check_model_exchange<M: Model>(p: &Parsed) {
+    let (n, states) = (M::variables().len(), M::me_states());
+    let nx = states.len();
+    assert_eq!(p.me["modelIdentifier"], M::NAME);
+    assert_eq!(p.me["providesDirectionalDerivative"], "true");
+    assert_eq!(p.me["canGetAndSetFMUstate"], "true");
+    assert_eq!(
+        p.root["numberOfEventIndicators"],
+        M::me_indicator_count().to_string()
+    );
+    for (i, st) in states.iter().enumerate() {
+        let (x, d) = (&p.vars[n + i], &p.vars[n + nx + i]);
+        assert_eq!(x.attrs["name"], format!("state.{}", st.name));
+        assert_eq!(d.attrs["name"], format!("der(state.{})", st.name));
+        assert_eq!(x.attrs["valueReference"], (n + i).to_string());
+        assert_eq!(d.attrs["valueReference"], (n + nx + i).to_string());
+        for v in [x, d] {
+            assert_eq!(v.attrs["causality"], "local");
+            assert_eq!(v.attrs["variability"], "continuous");
+            assert_eq!(v.elem, "Real");
+        }
+        assert_eq!(d.elem_attrs["derivative"], (n + i + 1).to_string());
+        assert_eq!(x.elem_attrs["nominal"].parse::<f64>().unwrap(), st.nominal);
+    }
+    assert_eq!(p.derivatives.len(), nx);
+    let inputs: Vec<u32> = M::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.vr)
+        .collect();
+    for (i, u) in p.derivatives.iter().enumerate() {
+        assert_eq!(u["index"], (n + nx + i + 1).to_string());
+        let (xs, us) = M::me_derivative_dependencies(i);
+        let mut want: Vec<usize> = xs.iter().map(|&j| n + j + 1).collect();
+        want.extend(us.iter().map(|&r| r as usize + 1));
+        want.sort_unstable();
+        let got: Vec<usize> = u["dependencies"]
+            .split_whitespace()
+            .map(|d| d.parse().unwrap())
+            .collect();
+        assert_eq!(got, want, "dependencies of der(state.{})", states[i].name);
+        assert!(us.iter().all(|r| inputs.contains(r)));
+        assert!(xs.iter().all(|&j| j < nx));
+    }
+    let outputs = M::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .count();
+    for (k, iu) in p.initial_unknowns[outputs..].iter().enumerate() {
+        assert_eq!(iu["index"], (n + k + 1).to_string());
+    }
 }
 
 #[test]

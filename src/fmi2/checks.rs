@@ -192,7 +192,11 @@ mod tests {
             stepFinished: None,
             componentEnvironment: std::ptr::null_mut(),
         };
-        let mut i = Instance::<Probe>::new(Logger::new(cb, "probe", false), None);
+        let mut i = Instance::<Probe>::new(
+            Logger::new(cb, "probe", false),
+            None,
+            crate::fmi2::instance::Interface::CoSimulation,
+        );
         i.setup_experiment(None, 0.0, None).unwrap();
         i.enter_initialization_mode().unwrap();
         i
@@ -202,7 +206,7 @@ mod tests {
         i.set_real(In::from_slice(&[vr]), In::from_slice(&[x]))
     }
 
-    fn get(i: &Instance<Probe>, vr: u32) -> Result<f64, String> {
+    fn get(i: &mut Instance<Probe>, vr: u32) -> Result<f64, String> {
         let mut out = [0.0];
         i.get_real(In::from_slice(&[vr]), Out::from_slice(&mut out))?;
         Ok(out[0])
@@ -219,12 +223,12 @@ mod tests {
             "{e}"
         );
         // Read in initialization mode, the output is refused too: never inf with fmi2OK.
-        let e = get(&i, 3).unwrap_err();
+        let e = get(&mut i, 3).unwrap_err();
         assert!(e.contains("output 'y' is inf"), "{e}");
         // The default is fine.
         let mut i = instance();
         i.exit_initialization_mode().unwrap();
-        assert_eq!(get(&i, 3).unwrap(), 1e10);
+        assert_eq!(get(&mut i, 3).unwrap(), 1e10);
     }
 
     #[test]
@@ -232,7 +236,7 @@ mod tests {
         let mut i = instance();
         i.exit_initialization_mode().unwrap();
         set(&mut i, 0, 1e300).unwrap();
-        let e = get(&i, 4).unwrap_err();
+        let e = get(&mut i, 4).unwrap_err();
         assert!(e.contains("output 'z' is inf"), "{e}");
         let mut i = instance();
         i.exit_initialization_mode().unwrap();

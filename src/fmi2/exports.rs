@@ -5,7 +5,7 @@
 //! NULL; an instance pointer carries a magic number so a freed or foreign pointer is refused.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 use super::carray::{In, Out};
-use super::instance::{FmuInstance, Phase};
+use super::instance::{FmuInstance, Interface, Phase};
 use super::logger::{Category, Logger};
 use super::registry;
 use super::types::*;
@@ -47,7 +47,7 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 
 /// Runs `f` on the instance behind `c`: NULL or foreign pointers give `fmi2Error`, an `Err`
 /// is logged and gives `fmi2Error` (error state), a panic gives `fmi2Fatal`.
-pub fn guard(
+pub(super) fn guard(
     c: fmi2Component,
     api: &str,
     f: impl FnOnce(&mut dyn FmuInstance) -> Result<fmi2Status, String>,
@@ -118,7 +118,7 @@ fn ok(r: Result<(), String>) -> Result<fmi2Status, String> {
 ///
 /// # Safety
 /// `p` must point to `n` valid elements when `n > 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -131,7 +131,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
 
 /// # Safety
 /// `p` must point to `n` writable elements when `n > 0`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub(super) unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], String> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -195,13 +199,29 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(name) = name.filter(|n| !n.is_empty()) else {
             return fail("fmi2Instantiate: instanceName must be a non-empty string".into());
         };
-        if fmuType != fmi2CoSimulation {
+        let interface = if fmuType == fmi2CoSimulation {
+            Interface::CoSimulation
+        } else if fmuType == fmi2ModelExchange {
+            Interface::ModelExchange
+        } else {
             return fail(format!(
-                "fmi2Instantiate: '{name}': only Co-Simulation is supported (fmuType = {fmuType})"
+                "fmi2Instantiate: '{name}': fmuType = {fmuType} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
             ));
-        }
+        };
         let guid = guid.unwrap_or_default();
-        match registry::instantiate(&guid, logger, resources) {
+        match registry::instantiate(&guid, logger, resources, interface) {
+            Ok(mut inst)
+                if interface == Interface::ModelExchange && !inst.supports_model_exchange() =>
+            {
+                inst.logger().log(
+                    fmi2Error,
+                    Category::Error,
+                    &format!(
+                        "fmi2Instantiate: '{name}': this model has no Model Exchange interface"
+                    ),
+                );
+                std::ptr::null_mut()
+            }
             Ok(mut inst) => {
                 inst.logger().trace("fmi2Instantiate", fmi2OK);
                 Box::into_raw(Box::new(Component {
@@ -573,24 +593,6 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-    c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
-) -> fmi2Status {
-    guard(c, "fmi2GetDirectionalDerivative", |_| {
-        Err(
-            "fmi2GetDirectionalDerivative is not provided (providesDirectionalDerivative = false)"
-                .into(),
-        )
-    })
-}
-
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -662,7 +664,7 @@ fn status_query(inst: &mut dyn FmuInstance, api: &str) -> Result<(), String> {
     }
 }
 
-fn discard(inst: &mut dyn FmuInstance, msg: &str) -> Result<fmi2Status, String> {
+pub(super) fn discard(inst: &mut dyn FmuInstance, msg: &str) -> Result<fmi2Status, String> {
     inst.logger().log(fmi2Discard, Category::Warning, msg);
     Ok(fmi2Discard)
 }

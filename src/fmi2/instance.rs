@@ -17,7 +17,8 @@ use crate::models::ranges::MAX_ABS_TIME;
 use crate::models::{Causality, InputSignal, Kind, Model, StepEnd, Variability};
 use serde::{Deserialize, Serialize};
 
-/// FMI 2.0 Co-Simulation states.
+/// FMI 2.0 states: Co-Simulation's (`StepMode`) and Model Exchange's (`EventMode`,
+/// `ContinuousTimeMode`; appended, so Co-Simulation FMU states serialize as before).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     Instantiated,
@@ -25,12 +26,34 @@ pub enum Phase {
     StepMode,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
+}
+
+impl Phase {
+    /// After initialization, before termination: Co-Simulation's step mode or one of Model
+    /// Exchange's two modes.
+    pub fn running(self) -> bool {
+        matches!(
+            self,
+            Phase::StepMode | Phase::EventMode | Phase::ContinuousTimeMode
+        )
+    }
+}
+
+/// The interface an instance was instantiated for (`fmuType`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
 }
 
 /// States in which values can be read.
-const READABLE: &[Phase] = &[
+pub(super) const READABLE: &[Phase] = &[
     Phase::InitializationMode,
     Phase::StepMode,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
     Phase::Terminated,
     Phase::Error,
 ];
@@ -39,13 +62,16 @@ const WRITABLE: &[Phase] = &[
     Phase::Instantiated,
     Phase::InitializationMode,
     Phase::StepMode,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
 ];
 
 /// A call's outcome: the status and, for anything but OK, the message to log.
 pub type CallResult = Result<(), String>;
 
-/// What the exported functions need from an instance, independent of the model.
-pub trait FmuInstance {
+/// What the exported functions need from an instance, independent of the model (the Model
+/// Exchange functions in [`super::exchange::MeInstance`]).
+pub trait FmuInstance: super::exchange::MeInstance {
     fn guid(&self) -> &'static str;
     fn logger(&mut self) -> &mut Logger;
     fn phase(&self) -> Phase;
@@ -60,9 +86,9 @@ pub trait FmuInstance {
     fn exit_initialization_mode(&mut self) -> CallResult;
     fn terminate(&mut self) -> CallResult;
     fn reset(&mut self) -> CallResult;
-    fn get_real(&self, vr: In<u32>, out: Out<f64>) -> CallResult;
-    fn get_integer(&self, vr: In<u32>, out: Out<i32>) -> CallResult;
-    fn get_boolean(&self, vr: In<u32>, out: Out<i32>) -> CallResult;
+    fn get_real(&mut self, vr: In<u32>, out: Out<f64>) -> CallResult;
+    fn get_integer(&mut self, vr: In<u32>, out: Out<i32>) -> CallResult;
+    fn get_boolean(&mut self, vr: In<u32>, out: Out<i32>) -> CallResult;
     fn set_real(&mut self, vr: In<u32>, values: In<f64>) -> CallResult;
     fn set_integer(&mut self, vr: In<u32>, values: In<i32>) -> CallResult;
     fn set_boolean(&mut self, vr: In<u32>, values: In<i32>) -> CallResult;
@@ -85,8 +111,12 @@ pub trait FmuInstance {
 }
 
 pub struct Instance<M: Model> {
-    logger: Logger,
-    core: Core<M>,
+    pub(super) logger: Logger,
+    pub(super) core: Core<M>,
+    pub(super) interface: Interface,
+    /// Model Exchange: what the master changed since the model last took it in (the inputs
+    /// the model holds, the outputs it caches), see [`super::exchange`].
+    pub(super) me_stale: super::exchange::Stale,
     /// `core.strings` as C strings: what fmi2GetString hands out (valid until the next
     /// fmi2SetString, reset or state restore; never reallocated by a get).
     string_c: Vec<std::ffi::CString>,
@@ -102,7 +132,7 @@ pub struct Instance<M: Model> {
     init_cache: std::cell::RefCell<Option<InitCache<M>>>,
 }
 
-struct InitCache<M> {
+pub(super) struct InitCache<M> {
     values: Vec<f64>,
     strings: Vec<String>,
     inputs: Vec<InputSignal>,
@@ -111,7 +141,11 @@ struct InitCache<M> {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(logger: Logger, resources: Option<std::path::PathBuf>) -> Self {
+    pub fn new(
+        logger: Logger,
+        resources: Option<std::path::PathBuf>,
+        interface: Interface,
+    ) -> Self {
         let core = fresh_core::<M>();
         let string_c = c_strings(&core.strings);
         let mut n = 0;
@@ -127,6 +161,8 @@ impl<M: Model> Instance<M> {
         Instance {
             logger,
             core,
+            interface,
+            me_stale: Default::default(),
             string_c,
             input_slot,
             resources,
@@ -134,7 +170,17 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    fn require(&self, allowed: &[Phase], what: &str) -> CallResult {
+    /// Refuses a Co-Simulation function in a Model Exchange instance.
+    pub(super) fn co_simulation_only(&self, api: &str) -> CallResult {
+        match self.interface {
+            Interface::CoSimulation => Ok(()),
+            Interface::ModelExchange => Err(format!(
+                "{api} is a Co-Simulation function: this instance was instantiated for Model Exchange"
+            )),
+        }
+    }
+
+    pub(super) fn require(&self, allowed: &[Phase], what: &str) -> CallResult {
         if allowed.contains(&self.core.phase) {
             Ok(())
         } else {
@@ -165,7 +211,7 @@ impl<M: Model> Instance<M> {
 
     /// Model for outputs: the running one, or in initialization mode one built from the
     /// current parameters (once per call).
-    fn output_model(&self) -> Result<std::borrow::Cow<'_, M>, String> {
+    pub(super) fn output_model(&self) -> Result<std::borrow::Cow<'_, M>, String> {
         match (&self.core.model, self.core.phase) {
             (Some(m), _) => Ok(std::borrow::Cow::Borrowed(m)),
             (None, Phase::InitializationMode) => {
@@ -219,6 +265,10 @@ impl<M: Model> Instance<M> {
         let mut model = None;
         for i in 0..vr.len() {
             let r = vr.get(i);
+            if let Some(x) = self.state_variable(r, kinds, api)? {
+                put(i, x);
+                continue;
+            }
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
             let x = match v.causality {
@@ -257,8 +307,14 @@ impl<M: Model> Instance<M> {
         self.require(WRITABLE, api)?;
         for i in 0..vr.len() {
             let r = vr.get(i);
+            if let Some(name) = super::exchange::state_variable_name::<M>(r) {
+                return Err(format!("{api}: '{name}' is a continuous state or its derivative (causality local): Model Exchange sets the states by fmi2SetContinuousStates"));
+            }
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
+            if self.core.phase == Phase::ContinuousTimeMode && v.causality != Causality::Input {
+                return Err(format!("{api}: '{}' cannot be set in continuous-time mode (only continuous Real inputs can)", v.name));
+            }
             let x = value(i);
             if !x.is_finite() {
                 return Err(format!("{api}: '{}' must be finite, got {x}", v.name));
@@ -271,19 +327,23 @@ impl<M: Model> Instance<M> {
                     ))
                 }
                 Causality::Parameter => {
-                    if v.variability == Variability::Fixed && self.core.phase == Phase::StepMode {
+                    if v.variability == Variability::Fixed && self.core.phase.running() {
                         return Err(format!("{api}: '{}' is a fixed parameter and cannot be set after initialization", v.name));
+                    }
+                    if self.core.phase == Phase::ContinuousTimeMode {
+                        return Err(format!("{api}: '{}' is a tunable parameter: it may change in event mode only (fmi2EnterEventMode first), not in continuous-time mode", v.name));
                     }
                     if let Some(why) = v.refusal(x) {
                         return Err(format!("{api}: {why}"));
                     }
-                    if v.variability == Variability::Tunable && self.core.phase == Phase::StepMode {
+                    if v.variability == Variability::Tunable && self.core.phase.running() {
                         if let Some(m) = self.core.model.as_mut() {
                             m.set_tunable(r, x)
                                 .map_err(|e| format!("{api}: '{}' = {x} refused: {e}", v.name))?;
                         }
                     }
                     self.core.values[r as usize] = x;
+                    self.me_stale.outputs = true;
                 }
                 Causality::Input => {
                     if let Some(why) = v.refusal(x) {
@@ -296,6 +356,7 @@ impl<M: Model> Instance<M> {
                         der: [0.0, 0.0],
                     };
                     self.inputs_set(slot);
+                    self.me_stale.inputs = true;
                 }
             }
         }
@@ -397,7 +458,10 @@ impl<M: Model> FmuInstance for Instance<M> {
             );
             return Err(format!("fmi2ExitInitializationMode: {cause} makes the output '{out}' {x} (not finite): refused"));
         }
-        if let (Some((h, var)), Some(stop)) = (m.step_limit(), c.stop_time) {
+        let mut m = m;
+        if self.interface == Interface::ModelExchange {
+            super::exchange::enter(&mut m, &c.inputs)?;
+        } else if let (Some((h, var)), Some(stop)) = (m.step_limit(), c.stop_time) {
             let horizon = stop - c.start_time;
             let resolution = 4.0 * f64::EPSILON * horizon;
             if h <= resolution {
@@ -407,7 +471,10 @@ impl<M: Model> FmuInstance for Instance<M> {
         let report = m.initialization_report();
         c.model = Some(m);
         c.time = 0.0;
-        c.phase = Phase::StepMode;
+        c.phase = match self.interface {
+            Interface::CoSimulation => Phase::StepMode,
+            Interface::ModelExchange => Phase::EventMode,
+        };
         if let Some(msg) = report {
             if self.logger.enabled(Category::Events) {
                 self.logger
@@ -418,7 +485,10 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn terminate(&mut self) -> CallResult {
-        self.require(&[Phase::StepMode], "fmi2Terminate")?;
+        self.require(
+            &[Phase::StepMode, Phase::EventMode, Phase::ContinuousTimeMode],
+            "fmi2Terminate",
+        )?;
         self.core.phase = Phase::Terminated;
         Ok(())
     }
@@ -429,6 +499,8 @@ impl<M: Model> FmuInstance for Instance<M> {
                 Phase::Instantiated,
                 Phase::InitializationMode,
                 Phase::StepMode,
+                Phase::EventMode,
+                Phase::ContinuousTimeMode,
                 Phase::Terminated,
                 Phase::Error,
             ],
@@ -436,15 +508,18 @@ impl<M: Model> FmuInstance for Instance<M> {
         )?;
         self.core = fresh_core::<M>();
         self.string_c = c_strings(&self.core.strings);
+        self.me_stale = Default::default();
         Ok(())
     }
 
-    fn get_real(&self, vr: In<u32>, mut out: Out<f64>) -> CallResult {
+    fn get_real(&mut self, vr: In<u32>, mut out: Out<f64>) -> CallResult {
+        self.me_sync(true);
         check_lengths(vr.len(), out.len())?;
         self.get_values(vr, |i, x| out.set(i, x), &[Kind::Real], "fmi2GetReal")
     }
 
-    fn get_integer(&self, vr: In<u32>, mut out: Out<i32>) -> CallResult {
+    fn get_integer(&mut self, vr: In<u32>, mut out: Out<i32>) -> CallResult {
+        self.me_sync(true);
         check_lengths(vr.len(), out.len())?;
         self.get_values(
             vr,
@@ -454,7 +529,8 @@ impl<M: Model> FmuInstance for Instance<M> {
         )
     }
 
-    fn get_boolean(&self, vr: In<u32>, mut out: Out<i32>) -> CallResult {
+    fn get_boolean(&mut self, vr: In<u32>, mut out: Out<i32>) -> CallResult {
+        self.me_sync(true);
         check_lengths(vr.len(), out.len())?;
         let put = |i, x: f64| out.set(i, (x != 0.0) as i32);
         self.get_values(vr, put, &[Kind::Boolean], "fmi2GetBoolean")
@@ -523,6 +599,7 @@ impl<M: Model> FmuInstance for Instance<M> {
         values: In<f64>,
     ) -> CallResult {
         let api = "fmi2SetRealInputDerivatives";
+        self.co_simulation_only(api)?;
         self.require(WRITABLE, api)?;
         check_lengths(vr.len(), order.len())?;
         check_lengths(vr.len(), values.len())?;
@@ -560,6 +637,7 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn get_output_derivatives(&self, vr: In<u32>, order: In<i32>, mut out: Out<f64>) -> CallResult {
         let api = "fmi2GetRealOutputDerivatives";
+        self.co_simulation_only(api)?;
         self.require(&[Phase::StepMode, Phase::Terminated, Phase::Error], api)?;
         check_lengths(vr.len(), order.len())?;
         check_lengths(vr.len(), out.len())?;
@@ -585,6 +663,7 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(fmi2Status, Option<String>), String> {
+        self.co_simulation_only("fmi2DoStep")?;
         self.require(&[Phase::StepMode], "fmi2DoStep")?;
         let c = &mut self.core;
         if !t.is_finite() || !h.is_finite() || h < 0.0 {
@@ -667,7 +746,19 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> CallResult {
-        self.core = parse_state::<M>(bytes, self.resources.as_deref())?;
+        let core = parse_state::<M>(bytes, self.resources.as_deref())?;
+        let me_phase = matches!(core.phase, Phase::EventMode | Phase::ContinuousTimeMode);
+        if me_phase != (self.interface == Interface::ModelExchange) && core.phase.running() {
+            return Err(format!(
+                "FMU state refused: it was taken in {:?} of the other interface than this instance's ({:?})",
+                core.phase, self.interface
+            ));
+        }
+        self.core = core;
+        self.me_stale = super::exchange::Stale {
+            inputs: true,
+            outputs: true,
+        };
         self.string_c = c_strings(&self.core.strings);
         self.logger
             .log(fmi2OK, Category::Events, "FMU state restored");

@@ -1,9 +1,11 @@
-//! FMI 2.0 Co-Simulation layer, written once for all models: exported C functions, the
+//! FMI 2.0 layer (Co-Simulation and Model Exchange), written once for all models: exported C functions, the
 //! instance state machine, value-reference dispatch, the logger, FMU-state
 //! get/set/serialize, and the modelDescription writer.
 pub mod carray;
 mod checks;
+pub mod exchange;
 pub mod exports;
+pub mod exports_me;
 pub mod instance;
 pub mod logger;
 pub mod model_description;

@@ -38,6 +38,9 @@ pub const UNITS: &[(&str, [i32; 5])] = &[
     ("1/s", [0, 0, -1, 0, 0]),
     ("1/s2", [0, 0, -2, 0, 0]),
     ("m2/s3", [0, 2, -3, 0, 0]),
+    ("W", [1, 2, -3, 0, 0]),
+    ("Wb", [1, 2, -2, -1, 0]),
+    ("m/s2", [0, 1, -2, 0, 0]),
 ];
 
 /// `xs:double` text that round-trips exactly.
@@ -64,8 +67,30 @@ pub fn model_description<M: Model>() -> String {
         concat!("gearfmu ", env!("CARGO_PKG_VERSION")),
     );
     attr(&mut s, "variableNamingConvention", "structured");
-    attr(&mut s, "numberOfEventIndicators", "0");
-    s.push_str(">\n  <CoSimulation");
+    let states = M::me_states();
+    attr(
+        &mut s,
+        "numberOfEventIndicators",
+        &M::me_indicator_count().to_string(),
+    );
+    s.push('>');
+    if !states.is_empty() {
+        s.push_str("\n  <ModelExchange");
+        for (k, v) in [
+            ("modelIdentifier", M::NAME),
+            ("needsExecutionTool", "false"),
+            ("completedIntegratorStepNotNeeded", "true"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "true"),
+        ] {
+            attr(&mut s, k, v);
+        }
+        s.push_str("/>");
+    }
+    s.push_str("\n  <CoSimulation");
     for (k, v) in [
         ("modelIdentifier", M::NAME),
         ("needsExecutionTool", "false"),
@@ -82,10 +107,12 @@ pub fn model_description<M: Model>() -> String {
         attr(&mut s, k, v);
     }
     s.push_str("/>\n  <UnitDefinitions>\n");
-    for (name, [kg, m, sec, amp, rad]) in UNITS
-        .iter()
-        .filter(|(u, _)| vars.iter().any(|v| v.unit == *u))
-    {
+    for (name, [kg, m, sec, amp, rad]) in UNITS.iter().filter(|(u, _)| {
+        vars.iter().any(|v| v.unit == *u)
+            || M::me_states()
+                .iter()
+                .any(|st| st.unit == *u || derivative_unit(st.unit) == Some(*u))
+    }) {
         let _ = write!(s, "    <Unit name=\"{}\"><BaseUnit", escape(*name));
         for (k, e) in [("kg", kg), ("m", m), ("s", sec), ("A", amp), ("rad", rad)] {
             if *e != 0 {
@@ -155,6 +182,42 @@ pub fn model_description<M: Model>() -> String {
         }
         s.push_str("/>\n    </ScalarVariable>\n");
     }
+    let n = vars.len();
+    for (i, st) in states.iter().enumerate() {
+        let _ = write!(s, "    <!-- index {} -->\n    <ScalarVariable", n + i + 1);
+        attr(&mut s, "name", &format!("state.{}", st.name));
+        attr(&mut s, "valueReference", &(n + i).to_string());
+        attr(&mut s, "description", st.description);
+        attr(&mut s, "causality", "local");
+        attr(&mut s, "variability", "continuous");
+        attr(&mut s, "initial", "calculated");
+        s.push_str(">\n      <Real");
+        if !st.unit.is_empty() {
+            attr(&mut s, "unit", st.unit);
+        }
+        attr(&mut s, "nominal", &real(st.nominal));
+        s.push_str("/>\n    </ScalarVariable>\n");
+    }
+    for (i, st) in states.iter().enumerate() {
+        let k = n + states.len() + i;
+        let _ = write!(s, "    <!-- index {} -->\n    <ScalarVariable", k + 1);
+        attr(&mut s, "name", &format!("der(state.{})", st.name));
+        attr(&mut s, "valueReference", &k.to_string());
+        attr(
+            &mut s,
+            "description",
+            &format!("time derivative of state.{}", st.name),
+        );
+        attr(&mut s, "causality", "local");
+        attr(&mut s, "variability", "continuous");
+        attr(&mut s, "initial", "calculated");
+        s.push_str(">\n      <Real");
+        if let Some(u) = derivative_unit(st.unit) {
+            attr(&mut s, "unit", u);
+        }
+        attr(&mut s, "derivative", &(n + i + 1).to_string());
+        s.push_str("/>\n    </ScalarVariable>\n");
+    }
     s.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
     let index = |vr: u32| vars.iter().position(|v| v.vr == vr).unwrap() + 1;
     for (i, v) in vars
@@ -175,7 +238,25 @@ pub fn model_description<M: Model>() -> String {
         }
         s.push_str("/>\n");
     }
-    s.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    s.push_str("    </Outputs>\n");
+    if !states.is_empty() {
+        s.push_str("    <Derivatives>\n");
+        for i in 0..states.len() {
+            let (xs, us) = M::me_derivative_dependencies(i);
+            let mut deps: Vec<usize> = xs.iter().map(|&j| n + j + 1).collect();
+            deps.extend(us.into_iter().map(index));
+            deps.sort_unstable();
+            let deps: Vec<String> = deps.iter().map(|d| d.to_string()).collect();
+            let _ = writeln!(
+                s,
+                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+                n + states.len() + i + 1,
+                deps.join(" ")
+            );
+        }
+        s.push_str("    </Derivatives>\n");
+    }
+    s.push_str("    <InitialUnknowns>\n");
     for (i, v) in vars
         .iter()
         .enumerate()
@@ -194,8 +275,37 @@ pub fn model_description<M: Model>() -> String {
             deps.join(" ")
         );
     }
+    // The states and their derivatives are calculated at initialization: initial unknowns
+    // too (FMI 2.0 section 2.2.8), in index order after the outputs.
+    for i in 0..2 * states.len() {
+        let mut deps: Vec<usize> = M::me_initial_dependencies(i)
+            .into_iter()
+            .map(index)
+            .collect();
+        deps.sort_unstable();
+        let deps: Vec<String> = deps.iter().map(|d| d.to_string()).collect();
+        let _ = writeln!(
+            s,
+            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+            n + i + 1,
+            deps.join(" ")
+        );
+    }
     s.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     s
+}
+
+/// The unit of the time derivative of a quantity in `unit` (one of [`UNITS`]).
+fn derivative_unit(unit: &str) -> Option<&'static str> {
+    Some(match unit {
+        "rad" => "rad/s",
+        "rad/s" => "rad/s2",
+        "m" => "m/s",
+        "m/s" => "m/s2",
+        "J" => "W",
+        "Wb" => "V",
+        _ => return None,
+    })
 }
 
 pub fn causality(c: Causality) -> &'static str {

@@ -1,7 +1,7 @@
 //! The models this shared library serves, chosen by GUID in `fmi2Instantiate`.
 //! Adding an FMU: its model file, one line in [`MODELS`], and its XML
 //! (`cargo run --bin write-model-descriptions`).
-use super::instance::{FmuInstance, Instance};
+use super::instance::{FmuInstance, Instance, Interface};
 use super::logger::Logger;
 use super::model_description::model_description;
 use crate::models::drivetrain::Drivetrain;
@@ -15,7 +15,7 @@ use crate::models::{Model, Variable};
 pub struct Entry {
     pub name: &'static str,
     pub guid: &'static str,
-    pub make: fn(Logger, Option<std::path::PathBuf>) -> Box<dyn FmuInstance>,
+    pub make: fn(Logger, Option<std::path::PathBuf>, Interface) -> Box<dyn FmuInstance>,
     pub xml: fn() -> String,
     pub variables: fn() -> &'static [Variable],
 }
@@ -24,8 +24,9 @@ const fn entry<M: Model>() -> Entry {
     fn make<M: Model>(
         logger: Logger,
         resources: Option<std::path::PathBuf>,
+        interface: Interface,
     ) -> Box<dyn FmuInstance> {
-        Box::new(Instance::<M>::new(logger, resources))
+        Box::new(Instance::<M>::new(logger, resources, interface))
     }
     Entry {
         name: M::NAME,
@@ -45,15 +46,16 @@ pub const MODELS: &[Entry] = &[
     entry::<Drivetrain>(),
 ];
 
-/// A new instance of the model with this GUID, finding its resource files in `resources`;
-/// the logger back if there is none.
+/// A new instance of the model with this GUID for `interface`, finding its resource files
+/// in `resources`; the logger back if there is none.
 pub fn instantiate(
     guid: &str,
     logger: Logger,
     resources: Option<std::path::PathBuf>,
+    interface: Interface,
 ) -> Result<Box<dyn FmuInstance>, Logger> {
     match MODELS.iter().find(|e| e.guid == guid) {
-        Some(e) => Ok((e.make)(logger, resources)),
+        Some(e) => Ok((e.make)(logger, resources, interface)),
         None => Err(logger),
     }
 }

@@ -441,6 +441,33 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         self.refresh(sys);
     }
 
+    /// Model Exchange: the master's solver sets the time and the state. The mode stays; the
+    /// last step's dense output and the next step size are void (a Co-Simulation step after
+    /// this, as after a restore, starts afresh from `(t, y)`).
+    pub fn set_point(&mut self, t: f64, y: SVector<f64, N>) {
+        self.t = t;
+        self.y = y;
+        self.dense = None;
+        self.h = 0.0;
+    }
+
+    /// Model Exchange event update at the current point: if the master's solver carried the
+    /// state beyond a boundary of the mode (one of its oriented indicators is negative), the
+    /// mode valid there ([`System::on_event`], which may make the state jump). Returns
+    /// whether the mode or the state changed.
+    pub fn settle<S: System<N, Mode = M>>(&mut self, sys: &S) -> bool {
+        let mut ind = [0.0; MAX_INDICATORS];
+        let n = sys.indicators(&self.mode, self.t, &self.y, &mut ind);
+        let Some(i) = ind[..n].iter().position(|&v| v < 0.0) else {
+            return false;
+        };
+        let (mode, y) = (self.mode, self.y);
+        self.mode = sys.on_event(&self.mode, i, self.t, &mut self.y);
+        self.stats.events += 1;
+        self.refresh(sys);
+        self.mode != mode || self.y != y
+    }
+
     fn scale(&self, a: &SVector<f64, N>, b: &SVector<f64, N>) -> SVector<f64, N> {
         SVector::from_fn(|i, _| self.atol[i] + self.rtol[i] * a[i].abs().max(b[i].abs()))
     }

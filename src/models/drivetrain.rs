@@ -69,6 +69,7 @@ type State = SVector<f64, N>;
 const PSI: usize = 2 * MAX_BODIES;
 
 mod build;
+mod exchange;
 mod modes;
 mod outputs;
 mod seed000;
@@ -251,6 +252,22 @@ impl Model for Drivetrain {
         } else {
             self.outputs(inputs)[i]
         }
+    }
+
+    fn me_states() -> &'static [crate::models::exchange::StateVar] {
+        &exchange::STATES
+    }
+
+    fn me_indicator_count() -> usize {
+        exchange::INDICATORS
+    }
+
+    fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
+        Some(self)
+    }
+
+    fn exchange_mut(&mut self) -> Option<&mut dyn crate::models::exchange::Exchange> {
+        Some(self)
     }
 
     fn step_limit(&self) -> Option<(f64, &'static str)> {

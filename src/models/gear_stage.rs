@@ -52,6 +52,7 @@ macro_rules! each {
 }
 
 mod build;
+mod exchange;
 mod stage;
 mod system;
 mod variables;
@@ -189,6 +190,22 @@ impl Model for GearStage {
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {
         each!(self, s => s.output_derivative(v, order, inputs))
+    }
+
+    fn me_states() -> &'static [crate::models::exchange::StateVar] {
+        &exchange::STATES
+    }
+
+    fn me_indicator_count() -> usize {
+        super::mesh::ME_INDICATORS
+    }
+
+    fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
+        Some(each!(self, s => s as &dyn crate::models::exchange::Exchange))
+    }
+
+    fn exchange_mut(&mut self) -> Option<&mut dyn crate::models::exchange::Exchange> {
+        Some(each!(self, s => s as &mut dyn crate::models::exchange::Exchange))
     }
 }
 

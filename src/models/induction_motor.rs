@@ -19,6 +19,7 @@ use super::{
     Variable,
 };
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
+use crate::models::exchange::{integrated, EventUpdate};
 use crate::physics::induction_machine::Machine;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -347,6 +348,56 @@ pub fn check_supply(voltage: (f64, &str), frequency: (f64, &str)) -> Result<(), 
 
 crate::driven_by_field!(Drive, ports);
 
+/// The states in Model Exchange: those of the integrator, `[psi_qs, psi_ds, psi_qr, psi_dr,
+/// w_m, phi]`.
+static ME_STATES: [crate::models::exchange::StateVar; N] = {
+    use crate::models::exchange::state;
+    [
+        state(
+            "psi_qs",
+            "Wb",
+            10.0,
+            "stator flux linkage, q axis (synchronous frame)",
+        ),
+        state("psi_ds", "Wb", 10.0, "stator flux linkage, d axis"),
+        state("psi_qr", "Wb", 10.0, "rotor flux linkage, q axis"),
+        state("psi_dr", "Wb", 10.0, "rotor flux linkage, d axis"),
+        state("w", "rad/s", 100.0, "rotor speed"),
+        state("phi", "rad", 1.0, "rotor angle"),
+    ]
+};
+
+/// No events: a smooth ODE.
+impl crate::models::exchange::Exchange for InductionMotor {
+    fn refusal(&self) -> Option<ModelError> {
+        super::port::me_refusal(&self.sys.ports, &["flange."])
+    }
+    fn set_time(&mut self, t: f64) {
+        self.t = t;
+        integrated::set_time(&mut self.integ, t);
+    }
+    fn states(&self, x: &mut [f64]) {
+        integrated::states(&self.integ, self.t, x);
+    }
+    fn set_states(&mut self, x: &[f64]) {
+        integrated::set_states(&mut self.integ, x);
+    }
+    fn nominals(&self, x: &mut [f64]) {
+        integrated::nominals(&self.integ, x);
+    }
+    fn derivatives(&self, dx: &mut [f64]) {
+        integrated::derivatives(&self.sys, &self.integ, self.t, dx);
+    }
+    fn indicators(&self, _z: &mut [f64]) {}
+    fn event_update(&mut self) -> Result<EventUpdate, ModelError> {
+        Ok(EventUpdate::default())
+    }
+    fn take_inputs(&mut self, inputs: &[InputSignal]) {
+        integrated::take_inputs(&mut self.sys, inputs);
+    }
+    fn refresh(&mut self) {}
+}
+
 impl Model for InductionMotor {
     const NAME: &'static str = "InductionMotor";
     const GUID: &'static str = "{3c9a5e21-8f4b-4d7c-a2e6-5b1d0f9c8a03}";
@@ -450,6 +501,18 @@ impl Model for InductionMotor {
             vr::TAU_LINE => sys.ports[0].torque(&sys.inputs, self.t, y[W_M]),
             _ => f64::NAN,
         }
+    }
+
+    fn me_states() -> &'static [crate::models::exchange::StateVar] {
+        &ME_STATES
+    }
+
+    fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
+        Some(self)
+    }
+
+    fn exchange_mut(&mut self) -> Option<&mut dyn crate::models::exchange::Exchange> {
+        Some(self)
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {

@@ -13,6 +13,7 @@ use super::{
     Variable,
 };
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
+use crate::models::exchange::{integrated, EventUpdate};
 use crate::physics::load_law::{parse_table, LoadLaw};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -188,6 +189,57 @@ pub struct Load {
     t: f64,
 }
 
+static ME_STATES: [crate::models::exchange::StateVar; 2] = {
+    use crate::models::exchange::state;
+    [
+        state("phi", "rad", 1.0, "rotor angle"),
+        state("w", "rad/s", 100.0, "rotor speed"),
+    ]
+};
+
+/// Model Exchange: no state events (the fan law `-c w|w|` is continuously differentiable);
+/// the kinks of the law in time (the ramp's end, the table's points) are time events, where
+/// the segment (the mode) advances.
+impl crate::models::exchange::Exchange for Load {
+    fn refusal(&self) -> Option<ModelError> {
+        super::port::me_refusal(&self.sys.ports, &["flange."])
+    }
+    fn set_time(&mut self, t: f64) {
+        self.t = t;
+        integrated::set_time(&mut self.integ, t);
+    }
+    fn states(&self, x: &mut [f64]) {
+        integrated::states(&self.integ, self.t, x);
+    }
+    fn set_states(&mut self, x: &[f64]) {
+        integrated::set_states(&mut self.integ, x);
+    }
+    fn nominals(&self, x: &mut [f64]) {
+        integrated::nominals(&self.integ, x);
+    }
+    fn derivatives(&self, dx: &mut [f64]) {
+        integrated::derivatives(&self.sys, &self.integ, self.t, dx);
+    }
+    fn indicators(&self, _z: &mut [f64]) {}
+    fn event_update(&mut self) -> Result<EventUpdate, ModelError> {
+        let seg = self.sys.segment(self.t);
+        let changed = seg != self.integ.mode;
+        if changed {
+            self.integ.mode = seg;
+            self.integ.stats.events += 1;
+        }
+        Ok(EventUpdate {
+            discrete_changed: changed,
+            states_changed: false,
+            next_time: self.sys.kinks.get(seg).copied(),
+        })
+    }
+    fn take_inputs(&mut self, inputs: &[InputSignal]) {
+        integrated::take_inputs(&mut self.sys, inputs);
+    }
+    fn refresh(&mut self) {}
+}
+
 /// Row offsets of the load-law rows ([`load_rows!`](crate::load_rows)) from `law`.
 pub mod lv {
     pub const LAW: u32 = 0;
@@ -346,6 +398,18 @@ impl Model for Load {
             vr::TAU_LINE => sys.ports[0].torque(&sys.inputs, self.t, y[1]),
             _ => f64::NAN,
         }
+    }
+
+    fn me_states() -> &'static [crate::models::exchange::StateVar] {
+        &ME_STATES
+    }
+
+    fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
+        Some(self)
+    }
+
+    fn exchange_mut(&mut self) -> Option<&mut dyn crate::models::exchange::Exchange> {
+        Some(self)
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {

@@ -2,6 +2,7 @@
 //! table of variables, and plugs into the FMI layer through the [`Model`] trait. It knows
 //! the physics and the integrator, never the FMI C API.
 pub mod drivetrain;
+pub mod exchange;
 pub mod files;
 pub mod gear_stage;
 #[macro_use]
@@ -499,6 +500,52 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
             "value reference {vr} is not a tunable parameter of {}",
             Self::NAME
         )))
+    }
+
+    /// Model Exchange: the continuous states, the same list for every configuration of the
+    /// model (states a configuration does not use stay 0). Empty: no Model Exchange.
+    fn me_states() -> &'static [exchange::StateVar] {
+        &[]
+    }
+
+    /// Model Exchange: the number of event indicators.
+    fn me_indicator_count() -> usize {
+        0
+    }
+
+    /// Model Exchange `<Derivatives>`: the states (indices into [`Model::me_states`]) and the
+    /// inputs (value references) the derivative of state `i` can depend on, over every
+    /// configuration. The default is conservative: every state and every input.
+    fn me_derivative_dependencies(i: usize) -> (Vec<usize>, Vec<u32>) {
+        let _ = i;
+        let inputs = Self::variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| v.vr)
+            .collect();
+        ((0..Self::me_states().len()).collect(), inputs)
+    }
+
+    /// `<InitialUnknowns>` of the Model Exchange variables: the knowns (value references of
+    /// inputs and parameters) that state `i` (`i < n`) or the derivative of state `i - n`
+    /// (`n = me_states().len()`) depends on in initialization mode. Conservative default:
+    /// every input and parameter.
+    fn me_initial_dependencies(i: usize) -> Vec<u32> {
+        let _ = i;
+        Self::variables()
+            .iter()
+            .filter(|v| matches!(v.causality, Causality::Input | Causality::Parameter))
+            .map(|v| v.vr)
+            .collect()
+    }
+
+    /// The Model Exchange view of the model ([`exchange::Exchange`]), if it has one.
+    fn exchange(&self) -> Option<&dyn exchange::Exchange> {
+        None
+    }
+
+    fn exchange_mut(&mut self) -> Option<&mut dyn exchange::Exchange> {
+        None
     }
 
     /// `order`-th time derivative of output `vr` (order >= 1), if the model provides it.

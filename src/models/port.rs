@@ -208,6 +208,23 @@ macro_rules! tlm_port_rows {
     }};
 }
 
+/// Model Exchange refuses TLM coupling: a TLM port takes the wave of a line at each
+/// communication step and ramps it over the step, a construct of Co-Simulation (the line's
+/// delay is what decouples the FMUs); in Model Exchange the master's solver joins the FMUs
+/// directly. `flanges` names each port's flange prefix (`"flange_a."`).
+pub fn me_refusal(ports: &[Port], flanges: &[&str]) -> Option<super::ModelError> {
+    ports
+        .iter()
+        .zip(flanges)
+        .find(|(p, _)| p.coupling == Coupling::Tlm)
+        .map(|(_, f)| {
+            super::ModelError::var(
+                &format!("{f}coupling"),
+                "= 2 (TLM) is a Co-Simulation coupling (the line's wave ramped over each communication step) and has no Model Exchange form: in Model Exchange connect the torque (coupling = 1); for TLM use Co-Simulation",
+            )
+        })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -27,6 +27,7 @@ use super::{table, InputSignal, Kind, Model, ModelError, StepEnd, Variable};
 use crate::physics::wave_line::WaveLine;
 use tlm::{TlmShaft, TlmStart};
 
+mod exchange;
 pub mod tlm;
 use serde::{Deserialize, Serialize};
 
@@ -202,6 +203,10 @@ pub struct Shaft {
     /// `waveCells = 0`: the line's initial state, rebuilt at the first step with
     /// `T_d/(4h)` cells (at least 4 communication steps per cell, see the README).
     auto_cells: Option<LineStart>,
+    /// Model Exchange: the end angles and speeds `[phi_a, w_a, phi_b, w_b]` the master set
+    /// last ([`exchange`]); unused in Co-Simulation.
+    #[serde(default)]
+    ends: [f64; 4],
 }
 
 /// What a wave line is built from \[N.m.s/rad, s, s, N.m, rad/s, rad/s\].
@@ -544,6 +549,7 @@ impl Model for Shaft {
             e_diss: 0.0,
             e_in: 0.0,
             auto_cells,
+            ends: Self::ends(inputs, t0),
         })
     }
 
@@ -608,6 +614,7 @@ impl Model for Shaft {
         }
         let finite = [self.t, self.e_diss, self.e_in]
             .iter()
+            .chain(&self.ends)
             .chain(&self.psi)
             .chain(&self.psi_cell)
             .all(|v| v.is_finite());
@@ -633,6 +640,18 @@ impl Model for Shaft {
             vr::E_DISSIPATED..=vr::E_INPUT | vr::C_A..=vr::ZC_B => self.tlm_output(v),
             _ => f64::NAN,
         }
+    }
+
+    fn me_states() -> &'static [crate::models::exchange::StateVar] {
+        &exchange::STATES
+    }
+
+    fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
+        Some(self)
+    }
+
+    fn exchange_mut(&mut self) -> Option<&mut dyn crate::models::exchange::Exchange> {
+        Some(self)
     }
 
     fn output_derivative(&self, _vr: u32, _order: i32, _inputs: &[InputSignal]) -> Option<f64> {

@@ -44,6 +44,8 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
 mod build;
+mod exchange;
+pub use exchange::ME_INDICATORS;
 #[macro_use]
 pub mod rows;
 
