@@ -661,12 +661,12 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="state.phi_a" valueReference="156" description="pinion angle" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad" nominal="1.0"/>
+    <ScalarVariable name="state.phi_a" valueReference="156" description="pinion angle relative to the start rotation phi_a0 + w_a0*(t - t0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="0.0001"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="state.w_a" valueReference="157" description="pinion speed" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" nominal="100.0"/>
+    <ScalarVariable name="state.w_a" valueReference="157" description="pinion speed relative to the start speed w_a0" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 159 -->
     <ScalarVariable name="state.delta" valueReference="158" description="mesh deflection rb_a*phi_a - rb_b*phi_b along the line of action" causality="local" variability="continuous" initial="calculated">

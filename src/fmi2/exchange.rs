@@ -86,6 +86,7 @@ pub(super) fn enter<M: Model>(m: &mut M, inputs: &[InputSignal]) -> CallResult {
         ));
     }
     ex.take_inputs(inputs);
+    ex.begin();
     Ok(())
 }
 

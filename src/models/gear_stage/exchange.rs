@@ -1,5 +1,14 @@
 //! GearStage in Model Exchange ([`crate::models::exchange`]): the states of [`Stage`], the
 //! mesh's event indicators and the random-backlash grid as time events.
+//!
+//! The pinion's angle and speed are offered relative to the start rotation, `state.phi_a =
+//! phi_a - (phi_a0 + w_a0 (t - t0))`, `state.w_a = w_a - w_a0` (`t0`, `phi_a0`, `w_a0` at the
+//! end of initialization). A master's solver applies one relative tolerance to every state;
+//! on the absolute angle (tens of radians) and speed (hundreds of rad/s) it would admit errors
+//! that the mesh, which sees the angle through the transmission error and the deflection
+//! `rb_a phi_a - rb_b phi_b` at 1e-13 m, cannot absorb (the built-in solver controls them
+//! in the same proportion to their nominal values). Their nominal values are the
+//! deflection's and its rate's over `rb_a`.
 use super::*;
 use crate::models::exchange::{integrated, state, EventUpdate, Exchange, StateVar};
 use crate::models::mesh::ME_INDICATORS;
@@ -7,8 +16,18 @@ use crate::models::port;
 
 /// The states of the flexible-bearing model; the rigid-bearing one uses the first seven.
 pub static STATES: [StateVar; NB] = [
-    state("phi_a", "rad", 1.0, "pinion angle"),
-    state("w_a", "rad/s", 100.0, "pinion speed"),
+    state(
+        "phi_a",
+        "rad",
+        1e-4,
+        "pinion angle relative to the start rotation phi_a0 + w_a0*(t - t0)",
+    ),
+    state(
+        "w_a",
+        "rad/s",
+        1e-2,
+        "pinion speed relative to the start speed w_a0",
+    ),
     state(
         "delta",
         "m",
@@ -60,12 +79,25 @@ pub static STATES: [StateVar; NB] = [
     ),
 ];
 
+impl<const K: usize> Stage<K> {
+    /// The start rotation at `t`: `(phi_a0 + w_a0 (t - t0), w_a0)` (zeros before Model
+    /// Exchange begins).
+    fn reference(&self, t: f64) -> (f64, f64) {
+        let [t0, phi0, w0] = self.me_ref;
+        (phi0 + w0 * (t - t0), w0)
+    }
+}
+
 impl<const K: usize> Exchange for Stage<K>
 where
     Mesh: System<K, Mode = Mode>,
 {
     fn refusal(&self) -> Option<ModelError> {
         port::me_refusal(&self.sys.ports, &["flange_a.", "flange_b."])
+    }
+
+    fn begin(&mut self) {
+        self.me_ref = [self.t, self.integ.y[PHI], self.integ.y[W]];
     }
 
     fn set_time(&mut self, t: f64) {
@@ -75,18 +107,28 @@ where
 
     fn states(&self, x: &mut [f64]) {
         integrated::states(&self.integ, self.t, x);
+        let (phi, w) = self.reference(self.t);
+        x[PHI] -= phi;
+        x[W] -= w;
     }
 
     fn set_states(&mut self, x: &[f64]) {
-        integrated::set_states(&mut self.integ, x);
+        let (phi, w) = self.reference(self.t);
+        let mut y = x[..K].to_vec();
+        y[PHI] += phi;
+        y[W] += w;
+        integrated::set_states(&mut self.integ, &y);
     }
 
     fn nominals(&self, x: &mut [f64]) {
         integrated::nominals(&self.integ, x);
+        x[PHI] = x[DELTA] / self.sys.rb_a;
+        x[W] = x[DDELTA] / self.sys.rb_a;
     }
 
     fn derivatives(&self, dx: &mut [f64]) {
         integrated::derivatives(&self.sys, &self.integ, self.t, dx);
+        dx[PHI] -= self.me_ref[2];
     }
 
     fn indicators(&self, z: &mut [f64]) {

@@ -14,6 +14,10 @@ pub struct Stage<const K: usize> {
     pub(super) out: [f64; N_OUT],
     /// Mode at the start of the last step (for `logEvents`).
     pub(super) mode_before: Mode,
+    /// Model Exchange: the start rotation `[t0, phi_a0, w_a0]` the pinion states are
+    /// offered relative to ([`super::exchange`]); zeros in Co-Simulation.
+    #[serde(default)]
+    pub(super) me_ref: [f64; 3],
 }
 
 /// The GearStage FMU model: the rigid-bearing system (the default) or the one with
@@ -49,6 +53,7 @@ where
             t: t0,
             out: [0.0; N_OUT],
             mode_before: mode,
+            me_ref: [0.0; 3],
         };
         gs.out = gs.outputs(inputs);
         gs
@@ -129,6 +134,9 @@ where
             .restored(&fresh.integ, mode_ok)
             .map_err(|e| bad(&e))?;
         check_restored(&sys.inputs, self.t, integ.t)?;
+        if !self.me_ref.iter().all(|v| v.is_finite()) {
+            return Err(bad("Model Exchange reference rotation is not finite"));
+        }
         if !mode_ok(&self.mode_before, self.t, &integ.state_at(self.t).0) {
             return Err(bad("previous discrete state is not valid"));
         }
@@ -138,6 +146,7 @@ where
             t: self.t,
             out: [0.0; N_OUT],
             mode_before: self.mode_before,
+            me_ref: self.me_ref,
         };
         gs.out = gs.outputs(inputs);
         Ok(gs)
