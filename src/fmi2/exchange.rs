@@ -86,7 +86,6 @@ pub(super) fn enter<M: Model>(m: &mut M, inputs: &[InputSignal]) -> CallResult {
         ));
     }
     ex.take_inputs(inputs);
-    ex.begin();
     Ok(())
 }
 
@@ -454,14 +453,18 @@ impl<M: Model> MeInstance for Instance<M> {
         }
         let inputs0 = self.core.inputs.clone();
         let t = self.core.time;
-        // The first step: FIRST_STEP of the smallest scale along the seed.
+        // The first step: FIRST_STEP of the smallest scale along the seed. A state's scale is
+        // its nominal, not its magnitude: the right-hand side varies with an angle on the scale
+        // of a mesh period whatever the angle is, and a step of 1e-3 of a 1e3 rad angle spans
+        // whole mesh periods, from which the tableau (the step shrinks by 1.4^7, about 10) does
+        // not converge. An input's scale is its magnitude, at least 1.
         let mut h0 = f64::INFINITY;
         for (k, d) in knowns.iter().zip(&dv) {
             if *d == 0.0 {
                 continue;
             }
             let scale = match *k {
-                Known::State(i) => nominal[i].abs().max(x0[i].abs()),
+                Known::State(i) => nominal[i].abs(),
                 Known::Input(s) => inputs0[s].at(t).abs().max(1.0),
             };
             h0 = h0.min(FIRST_STEP * scale / d.abs());

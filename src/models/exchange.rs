@@ -63,9 +63,6 @@ pub struct EventUpdate {
 pub trait Exchange {
     /// Why this configuration is not an ODE with events, if it is not.
     fn refusal(&self) -> Option<ModelError>;
-    /// Called once when Model Exchange starts (at the end of initialization): a model may fix
-    /// here the reference its states are offered relative to.
-    fn begin(&mut self) {}
     /// The local time \[s\].
     fn set_time(&mut self, t: f64);
     fn states(&self, x: &mut [f64]);

@@ -2,8 +2,8 @@
 //! mesh's event indicators and the random-backlash grid as time events.
 //!
 //! The pinion's angle and speed are offered relative to the start rotation, `state.phi_a =
-//! phi_a - (phi_a0 + w_a0 (t - t0))`, `state.w_a = w_a - w_a0` (`t0`, `phi_a0`, `w_a0` at the
-//! end of initialization). A master's solver applies one relative tolerance to every state;
+//! phi_a - (phi_a0 + w_a0 (t - t0))`, `state.w_a = w_a - w_a0` (`t0`, `phi_a0`, `w_a0` of the
+//! start state). A master's solver applies one relative tolerance to every state;
 //! on the absolute angle (tens of radians) and speed (hundreds of rad/s) it would admit errors
 //! that the mesh, which sees the angle through the transmission error and the deflection
 //! `rb_a phi_a - rb_b phi_b` at 1e-13 m, cannot absorb (the built-in solver controls them
@@ -80,8 +80,7 @@ pub static STATES: [StateVar; NB] = [
 ];
 
 impl<const K: usize> Stage<K> {
-    /// The start rotation at `t`: `(phi_a0 + w_a0 (t - t0), w_a0)` (zeros before Model
-    /// Exchange begins).
+    /// The start rotation at `t`: `(phi_a0 + w_a0 (t - t0), w_a0)`.
     fn reference(&self, t: f64) -> (f64, f64) {
         let [t0, phi0, w0] = self.me_ref;
         (phi0 + w0 * (t - t0), w0)
@@ -94,10 +93,6 @@ where
 {
     fn refusal(&self) -> Option<ModelError> {
         port::me_refusal(&self.sys.ports, &["flange_a.", "flange_b."])
-    }
-
-    fn begin(&mut self) {
-        self.me_ref = [self.t, self.integ.y[PHI], self.integ.y[W]];
     }
 
     fn set_time(&mut self, t: f64) {

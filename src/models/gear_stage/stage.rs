@@ -15,7 +15,7 @@ pub struct Stage<const K: usize> {
     /// Mode at the start of the last step (for `logEvents`).
     pub(super) mode_before: Mode,
     /// Model Exchange: the start rotation `[t0, phi_a0, w_a0]` the pinion states are
-    /// offered relative to ([`super::exchange`]); zeros in Co-Simulation.
+    /// offered relative to ([`super::exchange`]; unused by Co-Simulation).
     #[serde(default)]
     pub(super) me_ref: [f64; 3],
 }
@@ -47,13 +47,14 @@ where
         inputs: &[InputSignal],
     ) -> Self {
         let mode = integ.mode;
+        let me_ref = [t0, integ.y[PHI], integ.y[W]];
         let mut gs = Stage {
             sys,
             integ,
             t: t0,
             out: [0.0; N_OUT],
             mode_before: mode,
-            me_ref: [0.0; 3],
+            me_ref,
         };
         gs.out = gs.outputs(inputs);
         gs
