@@ -82,7 +82,7 @@ pub(super) fn enter<M: Model>(m: &mut M, inputs: &[InputSignal]) -> CallResult {
     })?;
     if let Some(e) = ex.refusal() {
         return Err(format!(
-            "fmi2ExitInitializationMode: invalid parameter for Model Exchange: {e}"
+            "fmi2ExitInitializationMode: not available in Model Exchange: {e}"
         ));
     }
     ex.take_inputs(inputs);

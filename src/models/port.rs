@@ -220,7 +220,7 @@ pub fn me_refusal(ports: &[Port], flanges: &[&str]) -> Option<super::ModelError>
         .map(|(_, f)| {
             super::ModelError::var(
                 &format!("{f}coupling"),
-                "= 2 (TLM) is a Co-Simulation coupling (the line's wave ramped over each communication step) and has no Model Exchange form: in Model Exchange connect the torque (coupling = 1); for TLM use Co-Simulation",
+                "2 (TLM) is a Co-Simulation coupling (the line's wave ramped over each communication step) and has no Model Exchange form: in Model Exchange connect the torque (coupling = 1); for TLM use Co-Simulation",
             )
         })
 }

@@ -67,7 +67,7 @@ impl Exchange for Drivetrain {
         {
             return Some(ModelError::var(
                 &format!("shaft[{}].shaftModel", k + 1),
-                "= 2 (wave method) makes the drive a system with delays (d'Alembert's waves travel the shaft in T_d), not an ODE, and has no Model Exchange form: use rigid (0) or massless (1) shafts in Model Exchange, or Co-Simulation for wave shafts",
+                "2 (wave method) makes the drive a system with delays (d'Alembert's waves travel the shaft in T_d), not an ODE, and has no Model Exchange form: use rigid (0) or massless (1) shafts in Model Exchange, or Co-Simulation for wave shafts",
             ));
         }
         crate::models::port::me_refusal(&self.sys.ports, &["motor.", "load."])

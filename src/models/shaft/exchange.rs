@@ -28,11 +28,11 @@ impl Exchange for Shaft {
             Body::Massless { .. } => None,
             Body::Wave(_) => Some(ModelError::var(
                 "shaftModel",
-                "= 2 (wave method) is a system with a delay (d'Alembert's waves travel the shaft in T_d), not an ODE, and has no Model Exchange form: use shaftModel = 1 (massless) in Model Exchange, or Co-Simulation (torque or TLM coupling) for the wave shaft",
+                "2 (wave method) is a system with a delay (d'Alembert's waves travel the shaft in T_d), not an ODE, and has no Model Exchange form: use shaftModel = 1 (massless) in Model Exchange, or Co-Simulation (torque or TLM coupling) for the wave shaft",
             )),
             Body::Tlm(_) => Some(ModelError::var(
                 "coupling",
-                "= 2 (TLM) is a delay line of Co-Simulation and has no Model Exchange form: use coupling = 1 (torque) in Model Exchange, or Co-Simulation for TLM",
+                "2 (TLM) is a delay line of Co-Simulation and has no Model Exchange form: use coupling = 1 (torque) in Model Exchange, or Co-Simulation for TLM",
             )),
         }
     }
