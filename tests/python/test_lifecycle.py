@@ -127,14 +127,23 @@ def test_wrong_call_order_gives_error(hx):
     s.freeInstance()
 
 
-def test_wrong_guid_and_model_exchange_give_null(hx):
+def test_wrong_guid_and_unknown_fmu_type_give_null_model_exchange_instantiates(hx):
+    """A wrong GUID and an fmuType that is neither fmi2ModelExchange (0) nor fmi2CoSimulation
+    (1) give NULL with a logged reason; fmi2ModelExchange gives an instance (the same binary
+    serves both interfaces), on which the Co-Simulation fmi2DoStep is refused."""
     with pytest.raises(Exception, match="Failed to instantiate"):
         hx.slave("g", guid="{00000000-0000-0000-0000-000000000000}")
     assert "unknown GUID" in hx.last_error()
     s = hx.slave("me")
-    comp = s.fmi2Instantiate(b"me2", 0, hx.md.guid.encode(), b"", ctypes.byref(hx._cb), 0, 0)
+    comp = s.fmi2Instantiate(b"t7", 7, hx.md.guid.encode(), b"", ctypes.byref(hx._cb), 0, 0)
     assert comp is None
-    assert "only Co-Simulation" in hx.last_error()
+    assert "fmuType = 7" in hx.last_error()
+    me = s.fmi2Instantiate(b"me2", 0, hx.md.guid.encode(), b"", ctypes.byref(hx._cb), 0, 0)
+    assert me is not None
+    with pytest.raises(FMICallException, match="status 3"):
+        s.fmi2DoStep(me, 0.0, 1e-3, 1)
+    assert "Co-Simulation function" in hx.last_error()
+    s.fmi2FreeInstance(me)
     s.freeInstance()
 
 
