@@ -171,6 +171,11 @@ impl<M: Model> Instance<M> {
         let ex = m
             .exchange()
             .ok_or_else(|| format!("{api}: '{name}': no states in this configuration"))?;
+        if let Some(why) = ex.refusal() {
+            return Err(format!(
+                "{api}: '{name}' is a Model Exchange state, and this configuration has none: {why}"
+            ));
+        }
         let nx = Self::nx();
         let mut v = vec![0.0; nx];
         let i = vr as usize - M::variables().len();
