@@ -171,10 +171,10 @@ impl<M: Model> Instance<M> {
         let ex = m
             .exchange()
             .ok_or_else(|| format!("{api}: '{name}': no states in this configuration"))?;
-        if let Some(why) = ex.refusal() {
-            return Err(format!(
-                "{api}: '{name}' is a Model Exchange state, and this configuration has none: {why}"
-            ));
+        // A configuration without a Model Exchange form (wave shaft, TLM) has none of these
+        // states: they read 0 (an error here would stop masters that observe every variable).
+        if ex.refusal().is_some() {
+            return Ok(Some(0.0));
         }
         let nx = Self::nx();
         let mut v = vec![0.0; nx];
