@@ -17,8 +17,16 @@
 //! `eps` beyond the flank, where the mode of the mesh is no longer valid, so the event
 //! update always switches contact and a master that stops a hair before the flank does not
 //! chatter between the two contacts. The shift of an impact time is `eps/|x'|`.
+//!
+//! The regime and segment slots carry the same kind of band, on the valid side of their
+//! mode: `eps_f = 1e-12 (|fc - fd| + |fc + fd|) + k_max eps` \[N\] and `eps_p = 1e-9 (upper -
+//! lower) + 16 ulp` \[rad\]. Without it a root finder that returns the boundary itself (a
+//! slot exactly 0, as CVODE does) left the mode unchanged (ties stay with the previous
+//! mode) and then masked the slot, which went on negative: the stiffness segment (the
+//! `mesh.k` output) and a `noPulling` regime stayed stale until the next event.
 use super::{Contact, Kin, MeshCoupling, Mode};
 use crate::models::ModelError;
+use crate::physics::mesh_force::Regime;
 
 /// Event indicators per mesh in Model Exchange.
 pub const ME_INDICATORS: usize = 6;
@@ -55,13 +63,25 @@ impl MeshCoupling {
         }
         if self.damping.has_regimes(mode.contact) {
             let r = self.regime_ind_with(mode, mode.contact, kin);
-            out[2] = r[0];
-            out[3] = r[1];
+            let eps = 1e-12 * (r[0].abs() + r[1].abs()) + self.k_ref() * self.flank_hysteresis();
+            let s0 = if mode.regime == Regime::Limited {
+                -1.0
+            } else {
+                1.0
+            };
+            let s1 = if mode.regime == Regime::Clamped {
+                -1.0
+            } else {
+                1.0
+            };
+            out[2] = r[0] + s0 * eps;
+            out[3] = r[1] + s1 * eps;
         }
         if self.stiffness.is_piecewise() {
             let (lo, hi) = self.stiffness.segment_bounds(mode.seg);
-            out[4] = kin.phase - lo;
-            out[5] = hi - kin.phase;
+            let eps = 1e-9 * (hi - lo) + 16.0 * f64::EPSILON * lo.abs().max(hi.abs());
+            out[4] = kin.phase - lo + eps;
+            out[5] = hi - kin.phase + eps;
         }
     }
 
