@@ -658,6 +658,11 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 }
 
 fn status_query(inst: &mut dyn FmuInstance, api: &str) -> Result<(), String> {
+    if inst.interface() == Interface::ModelExchange {
+        return Err(format!(
+            "{api} is a Co-Simulation function: this instance was instantiated for Model Exchange"
+        ));
+    }
     match inst.phase() {
         Phase::StepMode | Phase::Terminated | Phase::Error => Ok(()),
         p => Err(format!("{api} is not allowed in state {p:?}")),

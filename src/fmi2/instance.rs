@@ -75,6 +75,8 @@ pub trait FmuInstance: super::exchange::MeInstance {
     fn guid(&self) -> &'static str;
     fn logger(&mut self) -> &mut Logger;
     fn phase(&self) -> Phase;
+    /// The interface the instance was instantiated for.
+    fn interface(&self) -> Interface;
     fn set_error(&mut self);
     fn setup_experiment(
         &mut self,
@@ -395,6 +397,10 @@ impl<M: Model> FmuInstance for Instance<M> {
         self.core.phase
     }
 
+    fn interface(&self) -> Interface {
+        self.interface
+    }
+
     fn set_error(&mut self) {
         self.core.phase = Phase::Error;
     }
@@ -577,7 +583,7 @@ impl<M: Model> FmuInstance for Instance<M> {
             let r = vr.get(i);
             let v = self.var(r)?;
             Self::check_kind(v, &[Kind::String], api)?;
-            if v.variability == Variability::Fixed && self.core.phase == Phase::StepMode {
+            if v.variability == Variability::Fixed && self.core.phase.running() {
                 return Err(format!(
                     "{api}: '{}' is a fixed parameter and cannot be set after initialization",
                     v.name

@@ -121,7 +121,10 @@ pub(super) fn parse_state<M: Model>(
     if !times_ok {
         return Err("FMU state refused: its times are not valid".into());
     }
-    let needs_model = matches!(core.phase, Phase::StepMode | Phase::Terminated);
+    let needs_model = matches!(
+        core.phase,
+        Phase::StepMode | Phase::EventMode | Phase::ContinuousTimeMode | Phase::Terminated
+    );
     let may_have_model = needs_model || core.phase == Phase::Error;
     if (needs_model && core.model.is_none()) || (!may_have_model && core.model.is_some()) {
         return Err("FMU state refused: phase and model do not fit".into());
