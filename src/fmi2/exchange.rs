@@ -105,6 +105,8 @@ enum Unknown {
 
 /// The first step of Ridders' extrapolation relative to a known's scale.
 const FIRST_STEP: f64 = 1e-3;
+/// Largest ratio of the first steps of the knowns differenced together.
+const GROUP_SPREAD: f64 = 1e2;
 
 impl<M: Model> Instance<M> {
     fn nx() -> usize {
@@ -458,22 +460,31 @@ impl<M: Model> MeInstance for Instance<M> {
         }
         let inputs0 = self.core.inputs.clone();
         let t = self.core.time;
-        // The first step: FIRST_STEP of the smallest scale along the seed. A state's scale is
-        // its nominal, not its magnitude: the right-hand side varies with an angle on the scale
-        // of a mesh period whatever the angle is, and a step of 1e-3 of a 1e3 rad angle spans
-        // whole mesh periods, from which the tableau (the step shrinks by 1.4^7, about 10) does
-        // not converge. An input's scale is its magnitude, at least 1.
-        let mut h0 = f64::INFINITY;
-        for (k, d) in knowns.iter().zip(&dv) {
+        // The first step of each known: FIRST_STEP of its scale over its seed, a state's scale
+        // being its nominal or its magnitude, an input's its magnitude (at least 1). Neither
+        // state scale serves every state, and the tableau cannot make up for a wrong one (its
+        // step shrinks by 1.4^7, about 10): the right-hand side varies with an angle on the
+        // scale of a mesh period whatever the angle is (a step of 1e-3 of a 1e3 rad angle spans
+        // whole mesh periods and does not converge), while a rate far above its nominal (a
+        // shaft's twist rate of 0.05 rad/s at a nominal of 2e-4) acts on a right-hand side
+        // whose rounding, over a step of 1e-3 of the nominal, is 1e-6 of the derivative. So the
+        // column is taken from both first steps where they differ, and each entry from the
+        // one with the smaller error estimate.
+        let mut steps: Vec<(usize, f64, f64)> = Vec::new();
+        for (j, (k, d)) in knowns.iter().zip(&dv).enumerate() {
             if *d == 0.0 {
                 continue;
             }
-            let scale = match *k {
-                Known::State(i) => nominal[i].abs(),
-                Known::Input(s) => inputs0[s].at(t).abs().max(1.0),
+            let (nom, mag) = match *k {
+                Known::State(i) => (nominal[i].abs(), nominal[i].abs().max(x0[i].abs())),
+                Known::Input(s) => {
+                    let u = inputs0[s].at(t).abs().max(1.0);
+                    (u, u)
+                }
             };
-            h0 = h0.min(FIRST_STEP * scale / d.abs());
+            steps.push((j, FIRST_STEP * nom / d.abs(), FIRST_STEP * mag / d.abs()));
         }
+        let h0 = steps.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
         if !h0.is_finite() || h0 <= 0.0 {
             for i in 0..out.len() {
                 out.set(i, 0.0);
@@ -481,11 +492,12 @@ impl<M: Model> MeInstance for Instance<M> {
             return Ok(());
         }
         let vars = M::variables();
-        let eval = |s: f64, vals: &mut [f64]| {
+        // The unknowns at offset `s` along the seed `dv`.
+        let eval = |dv: &[f64], s: f64, vals: &mut [f64]| {
             let mut m = base.clone();
             let mut x = x0.clone();
             let mut u = inputs0.clone();
-            for (k, d) in knowns.iter().zip(&dv) {
+            for (k, d) in knowns.iter().zip(dv) {
                 match *k {
                     Known::State(i) => x[i] += s * d,
                     Known::Input(j) => u[j].value += s * d,
@@ -504,8 +516,42 @@ impl<M: Model> MeInstance for Instance<M> {
                 };
             }
         };
-        let mut col = vec![0.0; unknowns.len()];
-        column(h0, unknowns.len(), eval, &mut col);
+        // Knowns whose first steps differ by more than GROUP_SPREAD are differenced apart and
+        // their columns added (the derivative is linear in the seed): one step for a seed of
+        // 1 m on a deflection and 1e-5 N.m on a torque moves the torque by 1e-15 of itself, lost
+        // in rounding. The usual seeds (one known, or several of like scale) are one group.
+        steps.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let n = unknowns.len();
+        let mut col = vec![0.0; n];
+        let mut first = 0;
+        while first < steps.len() {
+            let h_lo = steps[first].1;
+            let end = steps[first..]
+                .iter()
+                .position(|s| s.1 > GROUP_SPREAD * h_lo)
+                .map_or(steps.len(), |p| first + p);
+            let group = &steps[first..end];
+            let mut dv_g = vec![0.0; dv.len()];
+            for s in group {
+                dv_g[s.0] = dv[s.0];
+            }
+            let h_mag = group.iter().map(|s| s.2).fold(f64::INFINITY, f64::min);
+            let mut col_g = vec![0.0; n];
+            let err = column(h_lo, n, |s, v| eval(&dv_g, s, v), &mut col_g);
+            if h_mag > h_lo {
+                let mut col_m = vec![0.0; n];
+                let err_m = column(h_mag, n, |s, v| eval(&dv_g, s, v), &mut col_m);
+                for i in 0..n {
+                    if err_m[i] < err[i] {
+                        col_g[i] = col_m[i];
+                    }
+                }
+            }
+            for i in 0..n {
+                col[i] += col_g[i];
+            }
+            first = end;
+        }
         if let Some(i) = col.iter().position(|c| !c.is_finite()) {
             return Err(format!(
                 "{api}: the derivative of '{}' is not finite at this point",

@@ -86,18 +86,24 @@ const RIDDERS_SHRINK: f64 = 1.4;
 
 /// The derivative at `s = 0` of `g(s)` (written into `out`, one entry per component), by
 /// Ridders' extrapolation of central differences from the first step `h0` (module docs).
-/// `g` writes the function's components for an offset `s` into its slice.
-pub fn column(h0: f64, n: usize, mut g: impl FnMut(f64, &mut [f64]), out: &mut [f64]) {
+/// `g` writes the function's components for an offset `s` into its slice. Returns an error
+/// estimate of each component: the tableau's, and at least the rounding error of a difference
+/// over the first step, `eps |g| / h0` (in a tableau of rounding noise two entries can agree
+/// by chance).
+pub fn column(h0: f64, n: usize, mut g: impl FnMut(f64, &mut [f64]), out: &mut [f64]) -> Vec<f64> {
     let mut tab = vec![[[0.0; RIDDERS_STEPS]; RIDDERS_STEPS]; n];
     let mut err = vec![f64::INFINITY; n];
     let (mut plus, mut minus) = (vec![0.0; n], vec![0.0; n]);
     let mut h = h0;
     let c2 = RIDDERS_SHRINK * RIDDERS_SHRINK;
+    // The components' magnitude, for the rounding floor of the error estimate.
+    let mut magnitude = vec![0.0f64; n];
     let mut diff = |h: f64, d: &mut [f64]| {
         g(h, &mut plus);
         g(-h, &mut minus);
         for k in 0..n {
             d[k] = (plus[k] - minus[k]) / (2.0 * h);
+            magnitude[k] = magnitude[k].max(plus[k].abs()).max(minus[k].abs());
         }
     };
     let mut d = vec![0.0; n];
@@ -137,6 +143,10 @@ pub fn column(h0: f64, n: usize, mut g: impl FnMut(f64, &mut [f64]), out: &mut [
             break;
         }
     }
+    for k in 0..n {
+        err[k] = err[k].max(f64::EPSILON * magnitude[k] / h0);
+    }
+    err
 }
 
 #[cfg(test)]
