@@ -195,12 +195,12 @@
       <Unknown index="27" dependencies="1 24 26" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="34" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
-      <Unknown index="35" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
-      <Unknown index="36" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
-      <Unknown index="37" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
-      <Unknown index="38" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
-      <Unknown index="39" dependencies="1 2 3 24 25 26 28 29 30 31 32 33"/>
+      <Unknown index="34" dependencies="2 3 28 29 30"/>
+      <Unknown index="35" dependencies="3 28 29 31"/>
+      <Unknown index="36" dependencies="3 28 30 31 32"/>
+      <Unknown index="37" dependencies="3 29 30 31 32"/>
+      <Unknown index="38" dependencies="1 28 29 30 31"/>
+      <Unknown index="39" dependencies="32"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
@@ -210,18 +210,18 @@
       <Unknown index="8" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
       <Unknown index="9" dependencies="3 10 11 12 13 14 15 16 17 18 19 20 21 22 23"/>
       <Unknown index="27" dependencies="1 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 26"/>
-      <Unknown index="28" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="29" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="30" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="31" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="32" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="33" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="34" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="35" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="36" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="37" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="38" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="39" dependencies="1 2 3 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies="20 23"/>
+      <Unknown index="33" dependencies="19 23"/>
+      <Unknown index="34" dependencies="2 16 23"/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies="1 18 23"/>
+      <Unknown index="39" dependencies="20 23"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

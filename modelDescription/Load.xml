@@ -132,8 +132,8 @@
       <Unknown index="21" dependencies="1 18 20" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="24" dependencies="1 2 18 19 20 22 23"/>
-      <Unknown index="25" dependencies="1 2 18 19 20 22 23"/>
+      <Unknown index="24" dependencies="23"/>
+      <Unknown index="25" dependencies="1 2 23"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3" dependencies="7 8 9 10 11 12 13 14 15 16 17"/>
@@ -141,10 +141,10 @@
       <Unknown index="5" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 20"/>
       <Unknown index="6" dependencies="2 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="21" dependencies="1 7 8 9 10 11 12 13 14 15 16 17 18 20"/>
-      <Unknown index="22" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="23" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="24" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="25" dependencies="1 2 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="22" dependencies="13 17"/>
+      <Unknown index="23" dependencies="14 17"/>
+      <Unknown index="24" dependencies="14 17"/>
+      <Unknown index="25" dependencies="1 2 7 8 10 11 12 14 17"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

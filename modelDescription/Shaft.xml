@@ -174,8 +174,8 @@
       <Unknown index="28" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="32" dependencies="1 2 3 4 30 31"/>
-      <Unknown index="33" dependencies="1 2 3 4 30 31"/>
+      <Unknown index="32" dependencies="1 2 3 4"/>
+      <Unknown index="33" dependencies="2 4"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="5" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
@@ -191,10 +191,10 @@
       <Unknown index="26" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
       <Unknown index="27" dependencies="2 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
       <Unknown index="28" dependencies="12 13 14 15 16 17 18 19 20 21 22 29"/>
-      <Unknown index="30" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
-      <Unknown index="31" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
-      <Unknown index="32" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
-      <Unknown index="33" dependencies="1 2 3 4 12 13 14 15 16 17 18 19 20 21 22 29"/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies="1 2 3 4 12 13 14 21"/>
+      <Unknown index="33" dependencies="2 4 12 14 21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

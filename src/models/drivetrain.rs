@@ -70,6 +70,7 @@ const PSI: usize = 2 * MAX_BODIES;
 
 mod build;
 mod exchange;
+mod me_dependencies;
 mod modes;
 mod outputs;
 mod seed000;
@@ -260,6 +261,16 @@ impl Model for Drivetrain {
 
     fn me_indicator_count() -> usize {
         exchange::INDICATORS
+    }
+
+    /// From the equations, over every configuration ([`me_dependencies::derivative_dependencies`]).
+    fn me_derivative_dependencies(i: usize) -> (Vec<usize>, Vec<u32>) {
+        me_dependencies::derivative_dependencies(i)
+    }
+
+    /// From the start state ([`me_dependencies::initial_dependencies`]).
+    fn me_initial_dependencies(i: usize) -> Vec<u32> {
+        me_dependencies::initial_dependencies(i)
     }
 
     fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {

@@ -53,6 +53,7 @@ macro_rules! each {
 
 mod build;
 mod exchange;
+mod me_dependencies;
 mod stage;
 mod system;
 mod variables;
@@ -198,6 +199,16 @@ impl Model for GearStage {
 
     fn me_indicator_count() -> usize {
         super::mesh::ME_INDICATORS
+    }
+
+    /// From the equations ([`me_dependencies::derivative_dependencies`]).
+    fn me_derivative_dependencies(i: usize) -> (Vec<usize>, Vec<u32>) {
+        me_dependencies::derivative_dependencies(i)
+    }
+
+    /// From the start state ([`me_dependencies::initial_dependencies_me`]).
+    fn me_initial_dependencies(i: usize) -> Vec<u32> {
+        me_dependencies::initial_dependencies_me(i)
     }
 
     fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {

@@ -312,6 +312,8 @@ impl System<N> for Drive {
     fn on_event(&self, _: &(), _: usize, _: f64, _: &mut State) {}
 }
 
+mod me_dependencies;
+
 /// The InductionMotor FMU model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InductionMotor {
@@ -505,6 +507,16 @@ impl Model for InductionMotor {
 
     fn me_states() -> &'static [crate::models::exchange::StateVar] {
         &ME_STATES
+    }
+
+    /// From the equations ([`me_dependencies::derivative_dependencies`]).
+    fn me_derivative_dependencies(i: usize) -> (Vec<usize>, Vec<u32>) {
+        me_dependencies::derivative_dependencies(i)
+    }
+
+    /// From the start state ([`me_dependencies::initial_dependencies`]).
+    fn me_initial_dependencies(i: usize) -> Vec<u32> {
+        me_dependencies::initial_dependencies(i)
     }
 
     fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {

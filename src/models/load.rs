@@ -181,6 +181,8 @@ impl System<2> for Rotor {
     }
 }
 
+mod me_dependencies;
+
 /// The Load FMU model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Load {
@@ -402,6 +404,16 @@ impl Model for Load {
 
     fn me_states() -> &'static [crate::models::exchange::StateVar] {
         &ME_STATES
+    }
+
+    /// From the equations ([`me_dependencies::derivative_dependencies`]).
+    fn me_derivative_dependencies(i: usize) -> (Vec<usize>, Vec<u32>) {
+        me_dependencies::derivative_dependencies(i)
+    }
+
+    /// From the start state ([`me_dependencies::initial_dependencies`]).
+    fn me_initial_dependencies(i: usize) -> Vec<u32> {
+        me_dependencies::initial_dependencies(i)
     }
 
     fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {

@@ -28,6 +28,7 @@ use crate::physics::wave_line::WaveLine;
 use tlm::{TlmShaft, TlmStart};
 
 mod exchange;
+mod me_dependencies;
 pub mod tlm;
 use serde::{Deserialize, Serialize};
 
@@ -644,6 +645,16 @@ impl Model for Shaft {
 
     fn me_states() -> &'static [crate::models::exchange::StateVar] {
         &exchange::STATES
+    }
+
+    /// From the equations ([`me_dependencies::derivative_dependencies`]).
+    fn me_derivative_dependencies(i: usize) -> (Vec<usize>, Vec<u32>) {
+        me_dependencies::derivative_dependencies(i)
+    }
+
+    /// From the start state ([`me_dependencies::initial_dependencies`]).
+    fn me_initial_dependencies(i: usize) -> Vec<u32> {
+        me_dependencies::initial_dependencies(i)
     }
 
     fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
