@@ -205,7 +205,13 @@ fn check_model<M: Model>() {
             .split_whitespace()
             .map(|d| d.parse().unwrap())
             .collect();
-        let want: Vec<usize> = v.depends_on.iter().map(|d| index_of[d]).collect();
+        let mut want: Vec<usize> = v.depends_on.iter().map(|d| index_of[d]).collect();
+        want.extend(
+            M::me_output_state_dependencies(v.vr)
+                .iter()
+                .map(|j| table.len() + j + 1),
+        );
+        want.sort_unstable();
         assert_eq!(deps, want, "dependencies of {}", v.name);
         // Initialization mode: the model's declared knowns, each an input or a parameter
         // (initial="exact"), ascending, without dependenciesKind.

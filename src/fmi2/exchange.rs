@@ -184,7 +184,15 @@ impl<M: Model> Instance<M> {
         let x = if i < nx {
             ex.states(&mut v);
             v[i]
+        } else if self.interface == Interface::ModelExchange {
+            ex.derivatives(&mut v);
+            v[i - nx]
         } else {
+            // Co-Simulation: the model holds the inputs of its last step; the derivatives
+            // read the ones set since.
+            let mut m = m.into_owned();
+            let ex = m.exchange_mut().expect("an Exchange view above");
+            ex.take_inputs(&self.core.inputs);
             ex.derivatives(&mut v);
             v[i - nx]
         };

@@ -225,8 +225,18 @@ pub fn model_description<M: Model>() -> String {
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
     {
-        let deps: Vec<String> = v.depends_on.iter().map(|&d| index(d).to_string()).collect();
-        let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
+        // The knowns of an output: its inputs (both interfaces) and, in Model Exchange, the
+        // continuous states (a Co-Simulation master has no states among its knowns and
+        // ignores them).
+        let mut deps: Vec<usize> = v.depends_on.iter().map(|&d| index(d)).collect();
+        deps.extend(
+            M::me_output_state_dependencies(v.vr)
+                .into_iter()
+                .map(|j| n + j + 1),
+        );
+        deps.sort_unstable();
+        let kinds: Vec<&str> = deps.iter().map(|_| "dependent").collect();
+        let deps: Vec<String> = deps.iter().map(|d| d.to_string()).collect();
         let _ = write!(
             s,
             "      <Unknown index=\"{}\" dependencies=\"{}\"",

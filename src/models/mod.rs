@@ -526,6 +526,13 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         ((0..Self::me_states().len()).collect(), inputs)
     }
 
+    /// Model Exchange `<Outputs>`: the states (indices into [`Model::me_states`]) output `vr`
+    /// can depend on directly, besides its inputs. Conservative default: every state.
+    fn me_output_state_dependencies(vr: u32) -> Vec<usize> {
+        let _ = vr;
+        (0..Self::me_states().len()).collect()
+    }
+
     /// `<InitialUnknowns>` of the Model Exchange variables: the knowns (value references of
     /// inputs and parameters) that state `i` (`i < n`) or the derivative of state `i - n`
     /// (`n = me_states().len()`) depends on in initialization mode. Conservative default:

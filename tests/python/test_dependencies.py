@@ -234,7 +234,12 @@ def test_declared_dependencies_match_perturbation(fmu):
         # with every parameter by the conservative default.
         params = [v for v in md.modelVariables
                   if v.causality == "parameter" and v.initial == "exact" and v.type != "String"]
-        assert {u.variable.name for u in md.initialUnknowns} == {v.name for v in r.outputs}
+        # The outputs, then the Model Exchange states and derivatives (checked by
+        # test_me_structure.py).
+        outputs = {v.name for v in r.outputs}
+        local = {u.variable.name for u in md.initialUnknowns if u.variable.causality == "local"}
+        assert {u.variable.name for u in md.initialUnknowns} - local == outputs
+        assert all(n.startswith(("state.", "der(state.")) for n in local)
         for u in md.initialUnknowns:
             assert u.dependencies is not None, f"{u.variable.name}: InitialUnknowns must declare dependencies"
         seen_init = {v.name: set() for v in r.outputs}
@@ -249,7 +254,8 @@ def test_declared_dependencies_match_perturbation(fmu):
         # one start point: a backlash variation where the backlash is 0)
         never = sorted({k.name for k in inputs + params} - perturbed)
         assert not never, f"no admissible perturbation in any configuration of {never}"
-        problems = compare(fmu, "initialization", declared(md.initialUnknowns), seen_init, r.outputs, inputs + params)
+        initial = [u for u in md.initialUnknowns if u.variable.causality == "output"]
+        problems = compare(fmu, "initialization", declared(initial), seen_init, r.outputs, inputs + params)
         problems += compare(fmu, "step", declared(md.outputs), seen_step, r.outputs, inputs)
         assert not problems, "\n".join(problems)
     finally:

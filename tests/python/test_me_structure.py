@@ -184,11 +184,13 @@ def point_generator(name, me, rng):
         yield
 
 
-def observe_derivatives(me, seen):
-    """Adds to seen[derivative] the knowns whose change changes it, at the current point."""
+def observe_derivatives(me, seen, seen_out=None):
+    """Adds to seen[derivative] the knowns whose change changes it, at the current point; with
+    `seen_out`, to seen_out[output] the states whose change changes a Real output."""
     x0, nom = me.x(), me.nominals()
     base = me._array(me.m.fmi2GetDerivatives)
     names = [v.name for v in me.ders]
+    out_base = np.array(me.m.getReal(me._out_vr)) if seen_out is not None else None
 
     def record(known, got):
         for n, a, b in zip(names, got, base):
@@ -200,6 +202,10 @@ def observe_derivatives(me, seen):
         x[j] += 1e-2 * max(nom[j], abs(x0[j]))
         me.set_x(x)
         record(s.name, me._array(me.m.fmi2GetDerivatives))
+        if seen_out is not None:
+            for v, a, b in zip(me.outputs, np.array(me.m.getReal(me._out_vr)), out_base):
+                if a.tobytes() != b.tobytes():
+                    seen_out[v.name].add(s.name)
     me.set_x(x0)
     u0 = me.u()
     for j, v in enumerate(me.inputs):
@@ -216,13 +222,15 @@ def test_derivatives_declaration_equals_perturbation(name):
     md = model_description(fmu)
     decl = declared(md, md.derivatives)
     seen = {k: set() for k in decl}
+    out_decl = declared(md, md.outputs)
+    seen_out = {v.name: set() for v in md.modelVariables if v.causality == "output" and v.type == "Real"}
     rng = np.random.default_rng(7 + len(name))
     cfgs = me_configs(name)
     for label, params in cfgs:
         me = Me(fmu, params, name=label[:20])
         try:
             for _ in point_generator(name, me, rng):
-                observe_derivatives(me, seen)
+                observe_derivatives(me, seen, seen_out)
         finally:
             me.free()
     knowns = len(me_vars(md)) // 2 + sum(v.causality == "input" for v in md.modelVariables)
@@ -243,6 +251,16 @@ def test_derivatives_declaration_equals_perturbation(name):
     RESULTS[(name, "Derivatives")] = (len(cfgs), knowns, n_decl, n_obs, n_decl - n_obs)
     UNOBSERVED[(name, "Derivatives")] = [f"{d} <- {k}" for d, deps in decl.items()
                                          for k in sorted(deps - seen[d])]
+    # <Outputs>: the states an output reads, observed, must be declared (the declaration is
+    # every state: conservative, counted in the report).
+    for o, st in seen_out.items():
+        extra = st - out_decl[o]
+        if extra:
+            problems.append(f"output {o} changes with the states {sorted(extra)}, not declared")
+    states = {v.name for v in me_vars(md) if v.name.startswith("state.")}
+    n_out_decl = sum(len(out_decl[o] & states) for o in seen_out)
+    RESULTS[(name, "Outputs (states)")] = (len(cfgs), len(states), n_out_decl, sum(map(len, seen_out.values())),
+                                           n_out_decl - sum(map(len, seen_out.values())))
     assert not problems, "\n".join(problems)
     assert not unobserved, "declared, never observed (and not listed as conditional):\n" + "\n".join(unobserved)
 
