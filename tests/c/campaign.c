@@ -1,5 +1,6 @@
-/* A generic hostile FMI 2.0 Co-Simulation master: a test campaign derived from the FMU's own
- * modelDescription.xml, so a new FMU (or a new variable) is covered the day it lands.
+/* A generic hostile FMI 2.0 Co-Simulation and Model Exchange master: a test campaign derived
+ * from the FMU's own modelDescription.xml, so a new FMU (or a new variable) is covered the day
+ * it lands.
  *
  *   campaign DIR [options]       DIR: an extracted FMU (DIR/modelDescription.xml,
  *                                DIR/binaries/linux64/<modelIdentifier>.so, DIR/resources)
@@ -17,6 +18,29 @@
  *   bitflips    single-bit flips of a serialized FMU state, deserialized and stepped
  *   random      seeded random call sequences over the whole API (reproducible: --replay SEED)
  *
+ * Model Exchange, when the FMU declares <ModelExchange> (nx = the length of <Derivatives>, the
+ * states named by their `derivative` attributes; ni = numberOfEventIndicators):
+ *   me-states   every function (the ME ones, the common ones, the Co-Simulation ones) in every
+ *               ME state (instantiated, initialization, event, continuous-time, terminated,
+ *               error); a call the ME state machine forbids must return fmi2Error, an FMU state
+ *               of the instance must be taken, restored, (de)serialized outside the error state
+ *   me-values   fmi2SetContinuousStates with NaN, +-inf, +-1e300, DBL_MAX, 5e-324 in each state
+ *               slot, fmi2SetTime with NaN, +-inf, -1e300, DBL_MAX, before startTime, ...; then
+ *               the derivatives, indicators and every variable read, the event iteration and an
+ *               Euler step
+ *   me-pointers NULL, 2^40, SIZE_MAX, nx+1, nx-1 lengths of every array function; NULL
+ *               eventInfo and step flags; directional derivatives with huge counts, bad value
+ *               references, knowns and unknowns of the wrong kind, NaN/inf/1e300 seeds
+ *   me-cross    every ME function on a Co-Simulation instance; FMU states across the
+ *               interfaces (a running ME state refused by a CS instance and vice versa)
+ *   me-random   seeded random ME sequences (SetTime forward, SetContinuousStates near the
+ *               current states, derivatives, indicators, event mode, the event iteration, ...)
+ *   me-euler    a master integrating with explicit Euler (h = 1e-6, 1e-5, 1e-4 s) through the
+ *               state and time events, inputs pushed both ways or the states negated: every
+ *               call returns
+ * In the ME categories fmi2Discard and fmi2Error must come with a log message; a value
+ * returned with fmi2OK (derivatives, indicators, states, nominals, outputs) must be finite.
+ *
  * Oracle: no hang (watchdog per call, outer timeout per case), no crash, no fmi2Fatal, no status
  * outside 0..4, no non-finite Real returned with fmi2OK/fmi2Warning after a call that returned
  * fmi2OK/fmi2Warning, no outputs refused after such a call, fmi2Error where the standard says
@@ -27,16 +51,18 @@
  *   --cases N        bound on the extremes cases (default 4000; every variable keeps its most
  *                    dangerous values: 1e300, DBL_MAX, 5e-324, NaN); regression always runs
  *   --full           every extremes case, every bit of a serialized state of up to 64 kbit
- *                    (else 10000 flips), 5000 random sequences
+ *                    (else 10000 flips), 5000 random sequences (and 5000 ME ones)
  *   --category NAME  run one category (regression, extremes, steps, pointers, states,
- *                    bitflips, random); without it all run (regression also runs with
- *                    --category extremes)
+ *                    bitflips, random, me-states, me-values, me-pointers, me-cross, me-random,
+ *                    me-euler); without it all run (regression also runs with --category
+ *                    extremes)
  *   --seed S         seed of the subsampling, the bit flips and the random sequences
  *   --only VARNAME   extremes and regression of this variable only
  *   --base NAME=VALUE  (repeatable) set on every instance right after instantiation: the
  *                    campaign runs from that configuration (e.g. the TLM couplings)
  *   --sequences N    random sequences (default 100, each up to 40 calls)
- *   --replay SEED    run the one random sequence with this (printed) sequence seed
+ *   --replay SEED    run the one random sequence with this (printed) sequence seed (with
+ *                    --category me-random: the ME one)
  *   --flips N        random bit flips (default 300; plus every bit of the first 32 bytes)
  *   --watchdog S     per-call watchdog in seconds (default 10; 0: none)
  *   --timeout S      outer per-case timeout in seconds (default 120, then SIGKILL)
@@ -45,6 +71,13 @@
  *   --verbose        print the FMU's log messages to stderr
  *   --trace          print the call sequence of every case, passed ones too
  *   --lifecycle      no forking: one short ordinary lifecycle, for valgrind memcheck
+ *   --lifecycle-me   the same for Model Exchange (event iteration, Euler steps, directional
+ *                    derivatives, FMU states)
+ *   --me-base NAME=VALUE  (repeatable) set on every ME instance after --base (a configuration
+ *                    that is an ODE with events, e.g. no wave shafts)
+ *   --me-euler-base NAME=VALUE  (repeatable) on top of that in the me-euler runs only
+ *   --me-sequences N random ME sequences (default 100, each up to 60 calls; --full 5000)
+ *   --me-euler-steps N  bound on the steps of each me-euler run (default 10000; --full 100000)
  *
  * Exit status: 0 when there is no failure, 1 when there is one, 2 on a usage or setup error.
  *
@@ -141,6 +174,30 @@ typedef struct {
 #define TABLE_SIZE(a) ((int)(sizeof(a) / sizeof((a)[0])))
 FMI_FUNCS(DECLARE)
 
+/* Model Exchange (FMI 2.0 section 3): looked up only when the FMU declares <ModelExchange>. */
+typedef struct {
+    fmi2Boolean newDiscreteStatesNeeded;
+    fmi2Boolean terminateSimulation;
+    fmi2Boolean nominalsOfContinuousStatesChanged;
+    fmi2Boolean valuesOfContinuousStatesChanged;
+    fmi2Boolean nextEventTimeDefined;
+    fmi2Real nextEventTime;
+} fmi2EventInfo;
+
+#define ME_FUNCS(X)                                                                             \
+    X(fmi2Status, fmi2EnterEventMode, (fmi2Component))                                          \
+    X(fmi2Status, fmi2NewDiscreteStates, (fmi2Component, fmi2EventInfo *))                      \
+    X(fmi2Status, fmi2EnterContinuousTimeMode, (fmi2Component))                                 \
+    X(fmi2Status, fmi2CompletedIntegratorStep, (fmi2Component, fmi2Boolean, fmi2Boolean *,      \
+                                                fmi2Boolean *))                                 \
+    X(fmi2Status, fmi2SetTime, (fmi2Component, fmi2Real))                                       \
+    X(fmi2Status, fmi2SetContinuousStates, (fmi2Component, const fmi2Real *, size_t))           \
+    X(fmi2Status, fmi2GetDerivatives, (fmi2Component, fmi2Real *, size_t))                      \
+    X(fmi2Status, fmi2GetEventIndicators, (fmi2Component, fmi2Real *, size_t))                  \
+    X(fmi2Status, fmi2GetContinuousStates, (fmi2Component, fmi2Real *, size_t))                 \
+    X(fmi2Status, fmi2GetNominalsOfContinuousStates, (fmi2Component, fmi2Real *, size_t))
+ME_FUNCS(DECLARE)
+
 /* ------------------------------------------------------------------------------------------ */
 /* Options                                                                                     */
 
@@ -148,6 +205,7 @@ static const char *fmu_dir;
 static int opt_full = 0, opt_cases = 4000, opt_sequences = 100, opt_flips = 300;
 static int opt_watchdog = 10, opt_watchdog_set = 0, opt_timeout = 120, opt_jobs = 1;
 static int opt_trace = 0, opt_verbose = 0, opt_lifecycle = 0, opt_list = 0, opt_have_replay = 0;
+static int opt_lifecycle_me = 0, opt_me_sequences = 100, opt_me_euler_steps = 10000;
 static uint64_t opt_seed = 1, opt_replay = 0;
 static const char *opt_category = NULL, *opt_only = NULL;
 /* --base NAME=VALUE (repeatable): a start configuration set right after every instantiation
@@ -155,6 +213,14 @@ static const char *opt_category = NULL, *opt_only = NULL;
 #define MAX_BASE 64
 static const char *base_arg[MAX_BASE];
 static int n_base = 0;
+/* --me-base NAME=VALUE (repeatable): set on every Model Exchange instance after --base (a
+ * configuration that is an ODE, e.g. no wave shafts); the Co-Simulation cases ignore it. */
+static const char *me_base_arg[MAX_BASE];
+static int n_me_base = 0;
+/* --me-euler-base NAME=VALUE (repeatable): set on top of that for the me-euler runs only (e.g. a
+ * backlash, so that the explicit Euler master runs through contact events). */
+static const char *me_euler_base_arg[MAX_BASE];
+static int n_me_euler_base = 0;
 
 /* ------------------------------------------------------------------------------------------ */
 /* The variable table, from modelDescription.xml                                               */
@@ -176,12 +242,23 @@ typedef struct {
     int has_start, has_min, has_max;
     double start, min, max;
     char *start_str;
+    int xml_index;  /* 1-based position among the ScalarVariables (ModelStructure indices) */
+    int derivative; /* <Real derivative="i">: the xml_index of the state it is the derivative of */
 } Var;
 
 static Var *vars;
 static int nvars, cap_vars;
 static char *md_guid, *md_id, *md_name;
 static int cap_dirder, cap_async, cap_getset, cap_serialize;
+/* Model Exchange: <ModelExchange> and its capability flags, numberOfEventIndicators, and the
+ * continuous states in the order of <Derivatives> (their value references and those of the
+ * derivatives). */
+static int has_me, me_cap_dirder, me_cap_getset, me_cap_serialize;
+static char *me_id;
+static int md_nz;
+static int me_nx;
+static fmi2ValueReference *me_xvr, *me_dvr;
+static int *der_xml, n_der_xml, cap_der_xml, n_sv_xml, in_derivatives;
 
 /* Per access class (Real, Integer incl. Enumeration, Boolean, String): the variables. */
 static int ncls[4];
@@ -335,6 +412,25 @@ static void handle_tag(const char *name, const Attr *a, int na, int selfclose, i
     if (strcmp(name, "fmiModelDescription") == 0) {
         if (attr(a, na, "guid")) md_guid = xstrdup(attr(a, na, "guid"));
         if (attr(a, na, "modelName")) md_name = xstrdup(attr(a, na, "modelName"));
+        if (attr(a, na, "numberOfEventIndicators")) md_nz = atoi(attr(a, na, "numberOfEventIndicators"));
+    } else if (strcmp(name, "ModelExchange") == 0) {
+        has_me = 1;
+        if (attr(a, na, "modelIdentifier")) me_id = xstrdup(attr(a, na, "modelIdentifier"));
+        me_cap_dirder = is_true(attr(a, na, "providesDirectionalDerivative"));
+        me_cap_getset = is_true(attr(a, na, "canGetAndSetFMUstate"));
+        me_cap_serialize = is_true(attr(a, na, "canSerializeFMUstate"));
+    } else if (strcmp(name, "Derivatives") == 0) {
+        in_derivatives = !selfclose;
+    } else if (strcmp(name, "Unknown") == 0 && in_derivatives) {
+        const char *ix = attr(a, na, "index");
+        if (ix) {
+            if (n_der_xml == cap_der_xml) {
+                cap_der_xml = cap_der_xml ? 2 * cap_der_xml : 64;
+                der_xml = realloc(der_xml, (size_t)cap_der_xml * sizeof *der_xml);
+                if (!der_xml) exit(2);
+            }
+            der_xml[n_der_xml++] = atoi(ix);
+        }
     } else if (strcmp(name, "CoSimulation") == 0) {
         if (attr(a, na, "modelIdentifier")) md_id = xstrdup(attr(a, na, "modelIdentifier"));
         cap_dirder = is_true(attr(a, na, "providesDirectionalDerivative"));
@@ -358,6 +454,7 @@ static void handle_tag(const char *name, const Attr *a, int na, int selfclose, i
         static const char *const initial_names[] = {"", "exact", "approx", "calculated"};
         v->initial = lookup_name(attr(a, na, "initial"), initial_names, 4, I_NONE);
         v->type = -1;
+        v->xml_index = ++n_sv_xml;
         *in_sv = !selfclose;
     } else if (*in_sv && nvars > 0 && vars[nvars - 1].type < 0) {
         int t = lookup_name(name, type_names, NTYPES, -1);
@@ -374,6 +471,7 @@ static void handle_tag(const char *name, const Attr *a, int na, int selfclose, i
         } else {
             v->has_start = parse_double(s, &v->start);
         }
+        if (t == T_REAL && attr(a, na, "derivative")) v->derivative = atoi(attr(a, na, "derivative"));
         v->has_min = t != T_STRING && t != T_BOOLEAN && parse_double(attr(a, na, "min"), &v->min);
         v->has_max = t != T_STRING && t != T_BOOLEAN && parse_double(attr(a, na, "max"), &v->max);
     }
@@ -410,6 +508,8 @@ static void parse_model_description(const char *xml) {
             while (*e && !isspace((unsigned char)*e) && *e != '>') e++;
             if ((size_t)(e - n) == strlen("ScalarVariable") && strncmp(n, "ScalarVariable", 14) == 0)
                 in_sv = 0;
+            if ((size_t)(e - n) == strlen("Derivatives") && strncmp(n, "Derivatives", 11) == 0)
+                in_derivatives = 0;
             p = strchr(e, '>');
             if (!p) return;
             p++;
@@ -531,6 +631,27 @@ static void build_tables(void) {
                 other_type_vr[c] = vars[i].vr;
             }
     }
+    /* The continuous states in the order of <Derivatives>: each entry is a derivative
+     * variable whose `derivative` attribute names its state. */
+    me_nx = 0;
+    me_xvr = malloc(sizeof(fmi2ValueReference) * (size_t)(n_der_xml + 1));
+    me_dvr = malloc(sizeof(fmi2ValueReference) * (size_t)(n_der_xml + 1));
+    if (!me_xvr || !me_dvr) exit(2);
+    for (int k = 0; k < n_der_xml; k++) {
+        int d = -1, x = -1;
+        for (int i = 0; i < nvars && d < 0; i++)
+            if (vars[i].xml_index == der_xml[k]) d = i;
+        for (int i = 0; d >= 0 && i < nvars && x < 0; i++)
+            if (vars[d].derivative > 0 && vars[i].xml_index == vars[d].derivative) x = i;
+        if (x < 0) {
+            fprintf(stderr, "campaign: <Derivatives> entry index=%d is not the derivative of a variable\n",
+                    der_xml[k]);
+            exit(2);
+        }
+        me_dvr[me_nx] = vars[d].vr;
+        me_xvr[me_nx] = vars[x].vr;
+        me_nx++;
+    }
 }
 
 static void free_tables(void) {
@@ -547,6 +668,10 @@ static void free_tables(void) {
     free(md_guid);
     free(md_id);
     free(md_name);
+    free(me_id);
+    free(me_xvr);
+    free(me_dvr);
+    free(der_xml);
 }
 
 /* A variable of the class, preferring (in order) the predicate's choices; -1 if none. */
@@ -702,6 +827,7 @@ typedef struct {
     unsigned long long calls;
     size_t trace_len;
     int truncated;
+    unsigned long long logs; /* messages the FMU logged in this case */
     char what[4096];
     char lastlog[4096];
     char pending[4096];
@@ -790,6 +916,7 @@ static void logger(void *env, fmi2String name, fmi2Status st, fmi2String cat, fm
     } else {
         snprintf(text, sizeof text, "(NULL message)");
     }
+    if (cur) cur->logs++;
     if (cur)
         snprintf(cur->lastlog, sizeof cur->lastlog, "[%.100s %s %.60s] %s", name ? name : "NULL",
                  sname(st), cat ? cat : "NULL", text);
@@ -954,8 +1081,10 @@ static const char *status_kind(int k) {
 /* The traced FMI calls: each is written to the trace with its arguments (before the call,     */
 /* so a crash or hang shows it) and its status, under a watchdog.                              */
 
+static unsigned long long g_log_mark; /* cur->logs when the last call began */
 static void begin(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static void begin(const char *fmt, ...) {
+    g_log_mark = cur->logs;
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(cur->pending, sizeof cur->pending, fmt, ap);
@@ -1176,9 +1305,11 @@ static fmi2Status W_GetStringStatus(fmi2Component c, int k, fmi2String *v) {
 /* ------------------------------------------------------------------------------------------ */
 /* Checks                                                                                      */
 
-enum { EXP_ANY, EXP_ERROR, EXP_REFUSE };
+enum { EXP_ANY, EXP_ERROR, EXP_REFUSE, EXP_OK };
 
 static void expect(fmi2Status s, int exp, const char *why) {
+    if (exp == EXP_OK && !okish(s))
+        fail(K_WRONG, "%s returned %s, expected fmi2OK (%s)", cur->pending, sname(s), why);
     if (exp == EXP_ERROR && s != fmi2Error)
         fail(K_WRONG, "%s returned %s, expected fmi2Error (%s)", cur->pending, sname(s), why);
     if (exp == EXP_REFUSE && s != fmi2Error && s != fmi2Discard)
@@ -1324,9 +1455,10 @@ static void *guarded(size_t bytes) {
 /* Cases                                                                                       */
 
 enum { CAT_REGRESSION, CAT_EXTREMES, CAT_STEPS, CAT_POINTERS, CAT_STATES, CAT_BITFLIPS, CAT_RANDOM,
-       NCATS };
+       CAT_ME_STATES, CAT_ME_VALUES, CAT_ME_POINTERS, CAT_ME_CROSS, CAT_ME_RANDOM, CAT_ME_EULER, NCATS };
 static const char *cat_names[] = {"regression", "extremes", "steps", "pointers", "states",
-                                  "bitflips", "random"};
+                                  "bitflips", "random", "me-states", "me-values", "me-pointers",
+                                  "me-cross", "me-random", "me-euler"};
 
 _Static_assert(TABLE_SIZE(cat_names) == NCATS, "cat_names");
 _Static_assert(sizeof(kind_names) / sizeof(kind_names[0]) == NKINDS, "kind_names");
@@ -1625,6 +1757,13 @@ static void run_pointer_special(const Case *k) {
         case PS_INST_ME: c = W_Instantiate("x", fmi2ModelExchange, md_guid, res, &callbacks, 0, 1); break;
         case PS_INST_BADTYPE: c = W_Instantiate("x", 7, md_guid, res, &callbacks, 0, 1); break;
         default: break;
+        }
+        if (ps == PS_INST_ME && has_me) {
+            /* The FMU declares <ModelExchange>: the instantiation must succeed (the Model
+             * Exchange cases, categories me-*, go on from there). */
+            if (!c) fail(K_WRONG, "%s returned NULL, but the FMU declares <ModelExchange>", cur->pending);
+            W_FreeInstance(c);
+            return;
         }
         if (ps <= PS_INST_BADTYPE) {
             if (c) fail(K_WRONG, "%s returned an instance, expected NULL", cur->pending);
@@ -2386,6 +2525,1393 @@ static void run_random(const Case *k) {
 }
 
 /* ------------------------------------------------------------------------------------------ */
+/* Model Exchange (FMI 2.0 section 3): the categories me-*, run when the FMU declares          */
+/* <ModelExchange>. nx is the length of <Derivatives>, nz numberOfEventIndicators.             */
+
+static const char *size_label(size_t n) {
+    char *b = fb();
+    if (n == SIZE_MAX) snprintf(b, 2048, "SIZE_MAX");
+    else if (n == (size_t)1 << 40) snprintf(b, 2048, "2^40");
+    else snprintf(b, 2048, "%zu", n);
+    return b;
+}
+
+/* An array argument: its values when there are few and the array holds n of them. */
+static const char *me_array(const fmi2Real *v, size_t n, size_t avail) {
+    if (!v) return "NULL";
+    if (n > avail || n > 8 || g_readall) return "x";
+    return reals(v, n);
+}
+
+static size_t g_me_avail = SIZE_MAX; /* elements the array of the next call really holds */
+
+static fmi2Status W_EnterEventMode(fmi2Component c) {
+    begin("fmi2EnterEventMode(%s)", cn(c));
+    return fin(fmi2EnterEventMode(c));
+}
+static fmi2Status W_NewDiscreteStates(fmi2Component c, fmi2EventInfo *e) {
+    begin("fmi2NewDiscreteStates(%s, %s)", cn(c), e ? "&eventInfo" : "NULL");
+    fmi2Status s = done(fmi2NewDiscreteStates(c, e));
+    if (!g_notrace && okish(s) && e) {
+        tr(" = {newDiscreteStatesNeeded=%d, terminateSimulation=%d, valuesOfContinuousStatesChanged=%d",
+           e->newDiscreteStatesNeeded, e->terminateSimulation, e->valuesOfContinuousStatesChanged);
+        if (e->nextEventTimeDefined) tr(", nextEventTime=%.17g}", e->nextEventTime);
+        else tr("}");
+    }
+    if (!g_notrace) tr("\n");
+    return s;
+}
+static fmi2Status W_EnterContinuousTimeMode(fmi2Component c) {
+    begin("fmi2EnterContinuousTimeMode(%s)", cn(c));
+    return fin(fmi2EnterContinuousTimeMode(c));
+}
+static fmi2Status W_CompletedIntegratorStep(fmi2Component c, int noSet, fmi2Boolean *enter, fmi2Boolean *term) {
+    begin("fmi2CompletedIntegratorStep(%s, %d, %s, %s)", cn(c), noSet, enter ? "&enterEventMode" : "NULL",
+          term ? "&terminateSimulation" : "NULL");
+    fmi2Status s = done(fmi2CompletedIntegratorStep(c, noSet, enter, term));
+    if (!g_notrace && okish(s) && enter && term) tr(" = {enterEventMode=%d, terminateSimulation=%d}", *enter, *term);
+    if (!g_notrace) tr("\n");
+    return s;
+}
+static fmi2Status W_SetTime(fmi2Component c, double t) {
+    begin("fmi2SetTime(%s, %.17g)", cn(c), t);
+    return fin(fmi2SetTime(c, t));
+}
+static fmi2Status W_SetContinuousStates(fmi2Component c, const fmi2Real *x, size_t n) {
+    begin("fmi2SetContinuousStates(%s, %s, %s)", cn(c), me_array(x, n, g_me_avail), size_label(n));
+    g_me_avail = SIZE_MAX;
+    return fin(fmi2SetContinuousStates(c, x, n));
+}
+#define ME_GETTER(W, F, label)                                                                   \
+    static fmi2Status W(fmi2Component c, fmi2Real *x, size_t n) {                                \
+        begin(#F "(%s, %s, %s)", cn(c), x ? label : "NULL", size_label(n));                       \
+        size_t avail = g_me_avail;                                                               \
+        g_me_avail = SIZE_MAX;                                                                   \
+        fmi2Status s = done(F(c, x, n));                                                         \
+        if (!g_notrace && okish(s) && x && n <= 6 && n <= avail && !g_readall) tr(" = %s", reals(x, n)); \
+        if (!g_notrace) tr("\n");                                                                \
+        return s;                                                                                \
+    }
+ME_GETTER(W_GetDerivatives, fmi2GetDerivatives, "dx")
+ME_GETTER(W_GetEventIndicators, fmi2GetEventIndicators, "z")
+ME_GETTER(W_GetContinuousStates, fmi2GetContinuousStates, "x")
+ME_GETTER(W_GetNominalsOfContinuousStates, fmi2GetNominalsOfContinuousStates, "nominals")
+
+/* The buffers of nx states, derivatives and nominals and nz indicators (+1: never empty). */
+static fmi2Real *me_x, *me_dx, *me_z, *me_z2, *me_nom;
+static fmi2Real *me_seed, *me_out;
+
+static void me_alloc(void) {
+    size_t n = (size_t)(me_nx > md_nz ? me_nx : md_nz) + 1;
+    size_t m = (size_t)ncls[T_REAL] + 2 * (size_t)me_nx + 1;
+    me_x = calloc(n, sizeof *me_x);
+    me_dx = calloc(n, sizeof *me_dx);
+    me_z = calloc(n, sizeof *me_z);
+    me_z2 = calloc(n, sizeof *me_z2);
+    me_nom = calloc(n, sizeof *me_nom);
+    me_seed = calloc(m, sizeof *me_seed);
+    me_out = calloc(m, sizeof *me_out);
+    if (!me_x || !me_dx || !me_z || !me_z2 || !me_nom || !me_seed || !me_out) exit(2);
+}
+static void me_free(void) {
+    free(me_x), free(me_dx), free(me_z), free(me_z2), free(me_nom), free(me_seed), free(me_out);
+}
+
+/* fmi2Discard and fmi2Error must say why: a message logged during the call. */
+static void me_logged(fmi2Component c, fmi2Status s) {
+    if (c && (s == fmi2Error || s == fmi2Discard) && cur->logs == g_log_mark)
+        fail(K_WRONG, "%s returned %s without a log message (the FMU must say why)", cur->pending, sname(s));
+}
+
+static void me_expect(fmi2Component c, fmi2Status s, int exp, const char *why) {
+    expect(s, exp, why);
+    me_logged(c, s);
+}
+
+/* The n values a call returned with fmi2OK/fmi2Warning are finite. */
+static void me_finite(fmi2Status s, const fmi2Real *v, size_t n, const char *what, int states) {
+    if (!okish(s)) return;
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(v[i])) {
+            int vi = states && i < (size_t)me_nx ? find_vr(T_REAL, me_xvr[i]) : -1;
+            fail(K_NONFINITE, "%s returned %s with %s[%zu]%s%s%s = %.17g", cur->pending, sname(s), what, i,
+                 vi >= 0 ? " (" : "", vi >= 0 ? vars[vi].name : "", vi >= 0 ? ")" : "", v[i]);
+        }
+}
+
+/* After a hostile call: fmi2GetDerivatives, fmi2GetEventIndicators and fmi2GetReal of every Real
+ * variable (and the Integer and Boolean ones). Any value returned with fmi2OK/fmi2Warning must
+ * be finite (a Boolean 0 or 1); fmi2Discard or fmi2Error is fine with a log message. */
+static void me_reads(fmi2Component c, const char *after) {
+    fmi2Status s;
+    if (me_nx) {
+        s = W_GetDerivatives(c, me_dx, (size_t)me_nx);
+        me_logged(c, s);
+        me_finite(s, me_dx, (size_t)me_nx, "the derivative", 1);
+    }
+    if (md_nz) {
+        s = W_GetEventIndicators(c, me_z, (size_t)md_nz);
+        me_logged(c, s);
+        me_finite(s, me_z, (size_t)md_nz, "event indicator", 0);
+    }
+    size_t n = (size_t)ncls[T_REAL];
+    if (n) {
+        g_readall = 1;
+        s = W_GetReal(c, cvr[T_REAL], n, rbuf);
+        g_readall = 0;
+        if (okish(s)) {
+            for (size_t i = 0; i < n; i++)
+                if (!isfinite(rbuf[i]))
+                    fail(K_NONFINITE, "non-finite value %s = %.17g returned with %s (after %s)",
+                         vars[cidx[T_REAL][i]].name, rbuf[i], sname(s), after);
+        } else {
+            me_logged(c, s);
+            /* One at a time, untraced: what is returned with fmi2OK is finite. */
+            g_notrace = 1;
+            for (size_t i = 0; i < n; i++) {
+                fmi2Real r = 0;
+                fmi2Status si = W_GetReal(c, &cvr[T_REAL][i], 1, &r);
+                if (okish(si) && !isfinite(r)) {
+                    g_notrace = 0;
+                    fail(K_NONFINITE, "non-finite value %s = %.17g returned with %s (after %s)",
+                         vars[cidx[T_REAL][i]].name, r, sname(si), after);
+                }
+            }
+            g_notrace = 0;
+        }
+    }
+    if (ncls[T_INTEGER]) {
+        g_readall = 1;
+        s = W_GetInteger(c, cvr[T_INTEGER], (size_t)ncls[T_INTEGER], ibuf);
+        g_readall = 0;
+        me_logged(c, s);
+    }
+    if (ncls[T_BOOLEAN]) {
+        g_readall = 1;
+        s = W_GetBoolean(c, cvr[T_BOOLEAN], (size_t)ncls[T_BOOLEAN], bbuf);
+        g_readall = 0;
+        me_logged(c, s);
+        for (int i = 0; okish(s) && i < ncls[T_BOOLEAN]; i++)
+            if (bbuf[i] != 0 && bbuf[i] != 1)
+                fail(K_BADVALUE, "invalid fmi2Boolean %s = %d returned with %s (after %s)",
+                     vars[cidx[T_BOOLEAN][i]].name, bbuf[i], sname(s), after);
+    }
+}
+
+static void set_other_base(fmi2Component c, const char *const *args, int n) {
+    const char *saved[MAX_BASE];
+    int ns = n_base;
+    memcpy(saved, base_arg, sizeof saved);
+    memcpy(base_arg, args, sizeof base_arg);
+    n_base = n;
+    set_base(c);
+    memcpy(base_arg, saved, sizeof saved);
+    n_base = ns;
+}
+static void set_me_base(fmi2Component c) { set_other_base(c, me_base_arg, n_me_base); }
+
+/* fmi2Reset restores the start values: the configuration is set again. */
+static fmi2Status me_reset(fmi2Component c) {
+    fmi2Status s = W_Reset(c);
+    if (okish(s)) {
+        set_base(c);
+        set_me_base(c);
+    }
+    return s;
+}
+
+static fmi2Component me_inst(void) {
+    fmi2Component c = W_Instantiate("campaign", fmi2ModelExchange, md_guid, resource_uri, &callbacks, 0, 1);
+    if (!c) fail(K_SETUP, "fmi2Instantiate(fmi2ModelExchange) returned NULL for valid arguments");
+    set_base(c);
+    set_me_base(c);
+    return c;
+}
+
+enum { MS_INST, MS_INIT, MS_EVENT, MS_CT, MS_TERM, MS_ERR, N_MS, MS_UNKNOWN };
+static const char *ms_names[] = {"instantiated", "initializationMode", "eventMode", "continuousTimeMode",
+                                 "terminated", "error"};
+_Static_assert(TABLE_SIZE(ms_names) == N_MS, "ms_names");
+
+/* The event iteration: fmi2NewDiscreteStates until no more are needed (a bound of 100 rounds:
+ * more is a failure, the master would loop for ever). Returns the first refusal. */
+static fmi2Status me_event_iteration(fmi2Component c, fmi2EventInfo *e) {
+    fmi2Status s = fmi2OK;
+    for (int k = 0; k < 100; k++) {
+        memset(e, 0, sizeof *e);
+        s = W_NewDiscreteStates(c, e);
+        me_logged(c, s);
+        if (!okish(s) || !e->newDiscreteStatesNeeded) return s;
+    }
+    fail(K_WRONG, "fmi2NewDiscreteStates still asks for new discrete states after 100 rounds");
+}
+
+/* One explicit Euler step of h from *t in continuous-time mode, as a simple master does it;
+ * the first refusal is returned (the values returned with fmi2OK checked). */
+static fmi2Status me_step(fmi2Component c, double *t, double h, fmi2Boolean *enter) {
+    fmi2Status s = fmi2OK;
+    if (me_nx) {
+        s = W_GetContinuousStates(c, me_x, (size_t)me_nx);
+        me_logged(c, s);
+        me_finite(s, me_x, (size_t)me_nx, "the state", 1);
+        if (!okish(s)) return s;
+        s = W_GetDerivatives(c, me_dx, (size_t)me_nx);
+        me_logged(c, s);
+        me_finite(s, me_dx, (size_t)me_nx, "the derivative", 1);
+        if (!okish(s)) return s;
+    }
+    s = W_SetTime(c, *t + h);
+    me_logged(c, s);
+    if (!okish(s)) return s;
+    *t += h;
+    if (me_nx) {
+        for (int i = 0; i < me_nx; i++) me_x[i] += h * me_dx[i];
+        s = W_SetContinuousStates(c, me_x, (size_t)me_nx);
+        me_logged(c, s);
+        if (!okish(s)) return s;
+    }
+    fmi2Boolean en = 0, te = 0;
+    s = W_CompletedIntegratorStep(c, 1, &en, &te);
+    me_logged(c, s);
+    if (okish(s) && (en != 0 && en != 1))
+        fail(K_BADVALUE, "%s returned enterEventMode = %d (not an fmi2Boolean)", cur->pending, en);
+    if (enter) *enter = en;
+    return s;
+}
+
+/* From instantiation to state S with the default experiment (start time 0). */
+static void me_reach(fmi2Component c, int S, double *t) {
+    fmi2EventInfo e;
+    *t = 0;
+    if (S == MS_INST) return;
+    must(W_SetupExperiment(c, 0, 0, 0, 0, 0), "reaching the state (Model Exchange)");
+    must(W_EnterInitializationMode(c), "reaching the state (Model Exchange)");
+    if (S == MS_INIT) return;
+    fmi2Status st = W_ExitInitializationMode(c);
+    must(st, "an ordinary Model Exchange initialization");
+    check_outputs(c, "fmi2ExitInitializationMode", st);
+    if (S == MS_EVENT) return;
+    st = me_event_iteration(c, &e);
+    must(st, "the event iteration after initialization");
+    check_outputs(c, "fmi2NewDiscreteStates", st);
+    must(W_EnterContinuousTimeMode(c), "reaching continuous-time mode");
+    if (S == MS_CT) return;
+    for (int i = 0; i < 2; i++) must(me_step(c, t, 1e-6, NULL), "two Euler steps of 1e-6 s");
+    if (S == MS_TERM) must(W_Terminate(c), "reaching the terminated state");
+    if (S == MS_ERR) {
+        fmi2ValueReference bad = 0xFFFFFFFFu;
+        fmi2Real x = 0;
+        me_expect(c, W_SetReal(c, &bad, 1, &x), EXP_ERROR, "an invalid value reference, to reach the error state");
+    }
+}
+
+/* --- me-states: every function in every Model Exchange state --- */
+enum { MF_ENTER_EVENT, MF_NEWDISC, MF_ENTER_CT, MF_COMPLETED, MF_SETTIME, MF_SETX, MF_GETDER, MF_GETZ, MF_GETX,
+       MF_NOMINALS, MF_DIRDER, MF_SETUP, MF_ENTER_INIT, MF_EXIT_INIT, MF_TERMINATE, MF_RESET, MF_DEBUG, MF_GETR,
+       MF_GETR_DER, MF_SETR_FIXED, MF_SETR_TUNABLE, MF_SETR_INPUT, MF_SETR_OUTPUT, MF_SETR_STATE, MF_SETI, MF_SETB,
+       MF_SETS, MF_GETSTATE, MF_SETSTATE, MF_FREESTATE, MF_SIZE, MF_SER, MF_DESER, MF_DOSTEP, MF_CANCEL,
+       MF_STATUS, MF_RSTATUS, MF_SETDER, MF_GETOUTDER, MF_FREE, N_MF };
+static const char *mf_names[] = {
+    "fmi2EnterEventMode", "fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode", "fmi2CompletedIntegratorStep",
+    "fmi2SetTime", "fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates", "fmi2GetNominalsOfContinuousStates", "fmi2GetDirectionalDerivative",
+    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
+    "fmi2Reset", "fmi2SetDebugLogging", "fmi2GetReal", "fmi2GetReal(derivative)", "fmi2SetReal(fixed parameter)",
+    "fmi2SetReal(tunable parameter)", "fmi2SetReal(input)", "fmi2SetReal(output)", "fmi2SetReal(state)",
+    "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate",
+    "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+    "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives", "fmi2FreeInstance"};
+_Static_assert(TABLE_SIZE(mf_names) == N_MF, "mf_names");
+
+static int mf_var(int f) {
+    switch (f) {
+    case MF_GETR: case MF_GETOUTDER: { int v = first_var(T_REAL, is_output); return v >= 0 ? v : first_var(T_REAL, NULL); }
+    case MF_GETR_DER: return me_nx ? find_vr(T_REAL, me_dvr[0]) : -1;
+    case MF_SETR_STATE: return me_nx ? find_vr(T_REAL, me_xvr[0]) : -1;
+    case MF_SETR_FIXED: return first_var(T_REAL, is_fixed_par);
+    case MF_SETR_TUNABLE: return first_var(T_REAL, is_tunable_par);
+    case MF_SETR_INPUT: case MF_SETDER: return first_var(T_REAL, is_input);
+    case MF_SETR_OUTPUT: return first_var(T_REAL, is_plain_output);
+    case MF_SETI: { int v = first_var(T_INTEGER, is_param); return v >= 0 ? v : var_to_set(T_INTEGER); }
+    case MF_SETB: { int v = first_var(T_BOOLEAN, is_param); return v >= 0 ? v : var_to_set(T_BOOLEAN); }
+    case MF_SETS: { int v = first_var(T_STRING, is_param); return v >= 0 ? v : var_to_set(T_STRING); }
+    default: return -2;
+    }
+}
+
+/* fmi2Set* in a Model Exchange state (FMI 2.0 section 3.2.3): inputs until termination, fixed
+ * parameters before initialization ends, tunable ones also in event mode (not in
+ * continuous-time mode), outputs and locals only with initial exact/approx before it ends. */
+static int me_expect_set(const Var *v, int S) {
+    if (!v) return EXP_ERROR;
+    if (S == MS_UNKNOWN) return EXP_ANY;
+    if (S == MS_TERM || S == MS_ERR) return EXP_ERROR;
+    int early = S == MS_INST || S == MS_INIT;
+    switch (v->causality) {
+    case C_INPUT: return EXP_ANY;
+    case C_PARAMETER:
+        if (v->variability == V_CONSTANT) return EXP_ERROR;
+        if (v->variability == V_FIXED) return early ? EXP_ANY : EXP_ERROR;
+        return S == MS_CT ? EXP_ERROR : EXP_ANY;
+    case C_OUTPUT: case C_LOCAL:
+        return (v->initial == I_EXACT || v->initial == I_APPROX) && early ? EXP_ANY : EXP_ERROR;
+    default: return EXP_ERROR;
+    }
+}
+
+/* What the Model Exchange state machine allows: EXP_ERROR where the call is not allowed in S,
+ * EXP_ANY where it is (or where the standard is not definite). The Co-Simulation functions are
+ * refused in a Model Exchange instance. */
+static int me_expect_for(int f, int S, const Var *v) {
+    int running = S == MS_EVENT || S == MS_CT;
+    if (S == MS_UNKNOWN) {
+        if (f == MF_DIRDER && !me_cap_dirder) return EXP_ERROR;
+        if (f >= MF_DOSTEP && f <= MF_GETOUTDER) return EXP_ERROR;
+        return EXP_ANY;
+    }
+    switch (f) {
+    case MF_ENTER_EVENT: case MF_SETTIME: case MF_TERMINATE: return running ? EXP_ANY : EXP_ERROR;
+    case MF_NEWDISC: case MF_ENTER_CT: return S == MS_EVENT ? EXP_ANY : EXP_ERROR;
+    case MF_COMPLETED: case MF_SETX: return S == MS_CT ? EXP_ANY : EXP_ERROR;
+    case MF_GETDER: case MF_GETZ: case MF_GETX: case MF_GETR: case MF_GETR_DER:
+        return S == MS_INST ? EXP_ERROR : EXP_ANY;
+    case MF_DIRDER: return me_cap_dirder && S != MS_INST ? EXP_ANY : EXP_ERROR;
+    case MF_SETUP: case MF_ENTER_INIT: return S == MS_INST ? EXP_ANY : EXP_ERROR;
+    case MF_EXIT_INIT: return S == MS_INIT ? EXP_ANY : EXP_ERROR;
+    case MF_SETR_FIXED: case MF_SETR_TUNABLE: case MF_SETR_INPUT: case MF_SETR_OUTPUT: case MF_SETR_STATE:
+    case MF_SETI: case MF_SETB: case MF_SETS: return me_expect_set(v, S);
+    /* A valid state of this instance, taken in continuous-time mode: getting, restoring,
+     * serializing and deserializing it works in every state but the error state. */
+    case MF_GETSTATE: case MF_SETSTATE: case MF_FREESTATE:
+        return !me_cap_getset ? EXP_ERROR : S == MS_ERR ? EXP_ANY : EXP_OK;
+    case MF_SIZE: case MF_SER: case MF_DESER:
+        return !(me_cap_getset && me_cap_serialize) ? EXP_ERROR : S == MS_ERR ? EXP_ANY : EXP_OK;
+    case MF_DOSTEP: case MF_CANCEL: case MF_STATUS: case MF_RSTATUS: case MF_SETDER: case MF_GETOUTDER:
+        return EXP_ERROR;
+    default: return EXP_ANY;
+    }
+}
+
+static void run_me_state(const Case *k) {
+    int f = k->a, S = k->b;
+    if (f < 0 || f >= N_MF || S < 0 || S >= N_MS) return;
+    const Var *v = k->var >= 0 ? &vars[k->var] : NULL;
+    double t = 0;
+    fmi2Component c = me_inst();
+    fmi2FMUstate pre = NULL;
+    char *blob = NULL;
+    size_t blob_n = 0;
+    if ((f == MF_SETSTATE || f == MF_FREESTATE || f == MF_SIZE || f == MF_SER || f == MF_DESER) && me_cap_getset) {
+        /* A state to use, from continuous-time mode (serialized for fmi2DeSerializeFMUstate);
+         * Reset back to instantiated. */
+        me_reach(c, MS_CT, &t);
+        must(W_GetFMUstate(c, &pre), "getting a Model Exchange state to use");
+        if (f == MF_DESER && me_cap_serialize) {
+            must(W_SerializedFMUstateSize(c, pre, &blob_n), "fmi2SerializedFMUstateSize");
+            blob = malloc(blob_n ? blob_n : 1);
+            if (!blob) fail(K_SETUP, "malloc");
+            must(W_SerializeFMUstate(c, pre, blob, blob_n), "fmi2SerializeFMUstate");
+        }
+        must(me_reset(c), "fmi2Reset after getting a state");
+    }
+    me_reach(c, S, &t);
+    int exp = me_expect_for(f, S, v);
+    char why[200];
+    snprintf(why, sizeof why, "%s in Model Exchange state %s", mf_names[f], ms_names[S]);
+    fmi2ValueReference vr = v ? v->vr : 0;
+    fmi2Real r = v && v->has_start ? v->start : 0, dv = 1, dz = 0;
+    fmi2Integer iv = (fmi2Integer)r, ord = 1;
+    fmi2String sv = v && v->start_str ? v->start_str : "";
+    fmi2Status s = fmi2OK, stv;
+    fmi2FMUstate st = NULL;
+    fmi2EventInfo e;
+    fmi2Boolean en = 0, te = 0;
+    size_t n = 0;
+    char *buf = NULL;
+    switch (f) {
+    case MF_ENTER_EVENT: s = W_EnterEventMode(c); break;
+    case MF_NEWDISC: memset(&e, 0, sizeof e); s = W_NewDiscreteStates(c, &e); break;
+    case MF_ENTER_CT: s = W_EnterContinuousTimeMode(c); break;
+    case MF_COMPLETED: s = W_CompletedIntegratorStep(c, 1, &en, &te); break;
+    case MF_SETTIME: s = W_SetTime(c, t + 1e-6); break;
+    case MF_SETX: {
+        /* The states the FMU gives (its start values before initialization). */
+        memset(me_x, 0, sizeof *me_x * (size_t)me_nx);
+        if (S != MS_INST && S != MS_ERR) {
+            g_notrace = 1;
+            fmi2Status a = fmi2GetContinuousStates(c, me_x, (size_t)me_nx);
+            g_notrace = 0;
+            if (!okish(a)) fail(K_SETUP, "fmi2GetContinuousStates in %s returned %s", ms_names[S], sname(a));
+        }
+        g_me_avail = (size_t)me_nx;
+        s = W_SetContinuousStates(c, me_x, (size_t)me_nx);
+        break;
+    }
+    case MF_GETDER: s = W_GetDerivatives(c, me_dx, (size_t)me_nx); me_finite(s, me_dx, (size_t)me_nx, "the derivative", 1); break;
+    case MF_GETZ: s = W_GetEventIndicators(c, me_z, (size_t)md_nz); me_finite(s, me_z, (size_t)md_nz, "event indicator", 0); break;
+    case MF_GETX: s = W_GetContinuousStates(c, me_x, (size_t)me_nx); me_finite(s, me_x, (size_t)me_nx, "the state", 1); break;
+    case MF_NOMINALS:
+        s = W_GetNominalsOfContinuousStates(c, me_nom, (size_t)me_nx);
+        me_finite(s, me_nom, (size_t)me_nx, "the nominal", 1);
+        for (int i = 0; okish(s) && i < me_nx; i++)
+            if (!(me_nom[i] > 0))
+                fail(K_BADVALUE, "%s returned the nominal %.17g for state %d (must be > 0)", cur->pending, me_nom[i], i);
+        break;
+    case MF_DIRDER: {
+        fmi2ValueReference u = me_nx ? me_dvr[0] : 0, kn = me_nx ? me_xvr[0] : 0;
+        s = W_GetDirectionalDerivative(c, &u, 1, &kn, 1, &dv, &dz);
+        me_finite(s, &dz, 1, "the directional derivative", 0);
+        break;
+    }
+    case MF_SETUP: s = W_SetupExperiment(c, 0, 0, 0, 0, 0); break;
+    case MF_ENTER_INIT: s = W_EnterInitializationMode(c); break;
+    case MF_EXIT_INIT: s = W_ExitInitializationMode(c); break;
+    case MF_TERMINATE: s = W_Terminate(c); break;
+    case MF_RESET: s = W_Reset(c); break;
+    case MF_DEBUG: s = W_SetDebugLogging(c, 1, 0, NULL); break;
+    case MF_GETR: case MF_GETR_DER: s = W_GetReal(c, &vr, 1, &r); me_finite(s, &r, 1, "the value", 0); break;
+    case MF_SETR_FIXED: case MF_SETR_TUNABLE: case MF_SETR_INPUT: case MF_SETR_OUTPUT: case MF_SETR_STATE:
+        s = W_SetReal(c, &vr, 1, &r);
+        break;
+    case MF_SETI: s = W_SetInteger(c, &vr, 1, &iv); break;
+    case MF_SETB: s = W_SetBoolean(c, &vr, 1, &iv); break;
+    case MF_SETS: s = W_SetString(c, &vr, 1, &sv); break;
+    case MF_GETSTATE:
+        s = W_GetFMUstate(c, &st);
+        if (okish(s) && st) W_FreeFMUstate(c, &st);
+        break;
+    case MF_SETSTATE: s = W_SetFMUstate(c, pre); break;
+    case MF_FREESTATE: s = W_FreeFMUstate(c, &pre); break;
+    case MF_SIZE: s = W_SerializedFMUstateSize(c, pre, &n); break;
+    case MF_SER: {
+        size_t m = 0;
+        g_notrace = 1;
+        fmi2Status a = pre ? fmi2SerializedFMUstateSize(c, pre, &m) : fmi2Error;
+        g_notrace = 0;
+        if (a != fmi2OK || m == 0 || m > BLOB_MAX) m = 4096;
+        buf = malloc(m);
+        s = W_SerializeFMUstate(c, pre, buf, m);
+        break;
+    }
+    case MF_DESER:
+        blob_label = "a serialized Model Exchange state";
+        s = W_DeSerializeFMUstate(c, blob, blob_n, &st);
+        if (okish(s) && st) W_FreeFMUstate(c, &st);
+        break;
+    case MF_DOSTEP: s = W_DoStep(c, t, 1e-4, 1); break;
+    case MF_CANCEL: s = W_CancelStep(c); break;
+    case MF_STATUS: s = W_GetStatus(c, fmi2DoStepStatus, &stv); break;
+    case MF_RSTATUS: s = W_GetRealStatus(c, fmi2LastSuccessfulTime, &r); break;
+    case MF_SETDER: s = W_SetRealInputDerivatives(c, &vr, 1, &ord, &dv); break;
+    case MF_GETOUTDER: s = W_GetRealOutputDerivatives(c, &vr, 1, &ord, &r); break;
+    default:
+        if (pre) W_FreeFMUstate(c, &pre);
+        free(blob);
+        W_FreeInstance(c);
+        return;
+    }
+    me_expect(c, s, exp, why);
+    /* Whatever the call did, what is read now is finite or refused with a message. */
+    me_reads(c, mf_names[f]);
+    if (pre && f != MF_FREESTATE) W_FreeFMUstate(c, &pre);
+    free(buf);
+    free(blob);
+    W_FreeInstance(c);
+}
+
+/* --- me-values: hostile states and times --- */
+static const double me_state_values[] = {NAN, INFINITY, -INFINITY, 1e300, -1e300, DBL_MAX, 5e-324};
+#define N_ME_STATE_VALUES ((int)(sizeof me_state_values / sizeof me_state_values[0]))
+
+/* After a hostile value was accepted: the master goes on (completed step, event mode, the
+ * event iteration, continuous-time mode, one Euler step), reading everything in between. */
+static void me_go_on(fmi2Component c, double *t, const char *after) {
+    fmi2EventInfo e;
+    fmi2Boolean en = 0, te = 0;
+    fmi2Status s = W_CompletedIntegratorStep(c, 1, &en, &te);
+    me_logged(c, s);
+    if (!okish(s)) return;
+    s = W_EnterEventMode(c);
+    me_logged(c, s);
+    if (!okish(s)) return;
+    s = me_event_iteration(c, &e);
+    me_reads(c, after);
+    if (!okish(s)) return;
+    s = W_EnterContinuousTimeMode(c);
+    me_logged(c, s);
+    if (!okish(s)) return;
+    s = me_step(c, t, 1e-6, NULL);
+    me_reads(c, "an Euler step after it");
+}
+
+/* k->a: the state slot, k->b: the value. */
+static void run_me_value(const Case *k) {
+    double t;
+    fmi2Component c = me_inst();
+    me_reach(c, MS_CT, &t);
+    must(W_GetContinuousStates(c, me_x, (size_t)me_nx), "reading the states");
+    me_x[k->a] = me_state_values[k->b];
+    g_me_avail = (size_t)me_nx;
+    fmi2Status s = W_SetContinuousStates(c, me_x, (size_t)me_nx);
+    me_logged(c, s);
+    me_reads(c, "fmi2SetContinuousStates");
+    if (okish(s)) me_go_on(c, &t, "fmi2SetContinuousStates and the event iteration");
+    W_FreeInstance(c);
+}
+
+/* fmi2SetTime values: k->a the value (the last ones relative to the current time), k->b the
+ * state (event or continuous-time mode). The experiment starts at 1 s. */
+static const char *const me_time_names[] = {"NaN", "inf", "-inf", "-1e300", "1e300", "DBL_MAX", "-DBL_MAX",
+                                            "0.5 (before startTime = 1)", "1 - 1e-300", "1e9", "1e16",
+                                            "the current time", "current + 5e-324", "current - 1e-3"};
+#define N_ME_TIMES ((int)(sizeof me_time_names / sizeof me_time_names[0]))
+
+static void run_me_time(const Case *k) {
+    const double t0 = 1.0;
+    fmi2EventInfo e;
+    fmi2Component c = me_inst();
+    must(W_SetupExperiment(c, 0, 0, t0, 0, 0), "an experiment from startTime = 1");
+    must(W_EnterInitializationMode(c), "the initialization");
+    fmi2Status s = W_ExitInitializationMode(c);
+    must(s, "the initialization from startTime = 1");
+    check_outputs(c, "fmi2ExitInitializationMode", s);
+    double t = t0;
+    if (k->b == MS_CT) {
+        must(me_event_iteration(c, &e), "the event iteration");
+        must(W_EnterContinuousTimeMode(c), "continuous-time mode");
+        must(me_step(c, &t, 1e-6, NULL), "an Euler step");
+    }
+    const double vals[] = {NAN, INFINITY, -INFINITY, -1e300, 1e300, DBL_MAX, -DBL_MAX, 0.5, 1 - 1e-300, 1e9, 1e16,
+                           t, nextafter(t, INFINITY), t - 1e-3};
+    _Static_assert(sizeof vals / sizeof vals[0] == N_ME_TIMES, "me times");
+    double tt = vals[k->a];
+    s = W_SetTime(c, tt);
+    me_expect(c, s, isfinite(tt) ? EXP_ANY : EXP_REFUSE, "a non-finite time");
+    me_reads(c, "fmi2SetTime");
+    if (okish(s)) {
+        t = tt;
+        if (k->b == MS_EVENT) {
+            s = me_event_iteration(c, &e);
+            me_reads(c, "fmi2SetTime and the event iteration");
+            if (okish(s) && okish(W_EnterContinuousTimeMode(c))) {
+                me_step(c, &t, 1e-6, NULL);
+                me_reads(c, "an Euler step after it");
+            }
+        } else {
+            me_go_on(c, &t, "fmi2SetTime and the event iteration");
+        }
+    }
+    W_FreeInstance(c);
+}
+
+/* --- me-pointers: NULL arrays, wrong and huge lengths --- */
+enum { PA_SETX, PA_GETX, PA_GETDER, PA_GETZ, PA_NOM, N_PA };
+static const char *pa_names[] = {"fmi2SetContinuousStates", "fmi2GetContinuousStates", "fmi2GetDerivatives",
+                                 "fmi2GetEventIndicators", "fmi2GetNominalsOfContinuousStates"};
+enum { PL_HUGE_NULL, PL_HUGE_SHORT, PL_MAX_NULL, PL_MAX_SHORT, PL_PLUS1, PL_MINUS1, PL_ZERO_NULL, PL_N_NULL,
+       N_PL };
+static const char *pl_names[] = {"n=2^40 with NULL", "n=2^40 with an array of the model's size",
+                                 "n=SIZE_MAX with NULL", "n=SIZE_MAX with an array of the model's size",
+                                 "n one more than the model's, the array of the model's size",
+                                 "n one less than the model's", "n=0 with NULL", "the model's n with NULL"};
+_Static_assert(TABLE_SIZE(pa_names) == N_PA, "pa_names");
+_Static_assert(TABLE_SIZE(pl_names) == N_PL, "pl_names");
+
+static int pa_size(int pa) { return pa == PA_GETZ ? md_nz : me_nx; }
+static int pl_applies(int pa, int pl) {
+    int n = pa_size(pa);
+    if (pl == PL_MINUS1 || pl == PL_N_NULL) return n > 0;
+    return 1;
+}
+
+static fmi2Status call_pa(fmi2Component c, int pa, fmi2Real *x, size_t n) {
+    switch (pa) {
+    case PA_SETX: return W_SetContinuousStates(c, x, n);
+    case PA_GETX: return W_GetContinuousStates(c, x, n);
+    case PA_GETDER: return W_GetDerivatives(c, x, n);
+    case PA_GETZ: return W_GetEventIndicators(c, x, n);
+    default: return W_GetNominalsOfContinuousStates(c, x, n);
+    }
+}
+
+/* k->a: the function, k->b: the length case, k->c: the state. */
+static void run_me_array(const Case *k) {
+    int pa = k->a, pl = k->b;
+    double t;
+    fmi2Component c = me_inst();
+    me_reach(c, k->c, &t);
+    size_t base = (size_t)pa_size(pa), n = 0;
+    /* Arrays end at an inaccessible page: a read or write past them faults at once. */
+    size_t len = pl == PL_MINUS1 ? base - 1 : base;
+    fmi2Real *arr = guarded(len * sizeof(fmi2Real));
+    for (size_t i = 0; i < len; i++) arr[i] = 0;
+    if (pa == PA_SETX && len) {
+        g_notrace = 1;
+        fmi2Real *tmp = calloc(base + 1, sizeof *tmp);
+        if (tmp && okish(fmi2GetContinuousStates(c, tmp, base))) memcpy(arr, tmp, len * sizeof *arr);
+        free(tmp);
+        g_notrace = 0;
+    }
+    fmi2Real *x = arr;
+    switch (pl) {
+    case PL_HUGE_NULL: x = NULL; n = (size_t)1 << 40; break;
+    case PL_HUGE_SHORT: n = (size_t)1 << 40; break;
+    case PL_MAX_NULL: x = NULL; n = SIZE_MAX; break;
+    case PL_MAX_SHORT: n = SIZE_MAX; break;
+    case PL_PLUS1: n = base + 1; break;
+    case PL_MINUS1: n = base - 1; break;
+    case PL_ZERO_NULL: x = NULL; n = 0; break;
+    default: x = NULL; n = base; break;
+    }
+    g_me_avail = len;
+    fmi2Status s = call_pa(c, pa, x, n);
+    int exp = n == base && (x || n == 0) ? EXP_ANY : EXP_ERROR;
+    /* In a state where the function is not allowed at all, it is refused anyway. */
+    me_expect(c, s, exp, pl_names[pl]);
+    me_reads(c, pa_names[pa]);
+    W_FreeInstance(c);
+}
+
+/* The other pointer cases. */
+enum { PO_NDS_NULL, PO_CIS_NULL_ENTER, PO_CIS_NULL_TERM, PO_CIS_NULL_BOTH, PD_HUGE_U_NULL, PD_HUGE_K_NULL,
+       PD_HUGE_U_SHORT, PD_HUGE_K_SHORT, PD_MAX_U_SHORT, PD_MAX_K_SHORT, PD_BAD_U, PD_BAD_K, PD_NVARS_U,
+       PD_PARAM_K, PD_OUTPUT_K, PD_INPUT_U, PD_STATE_U, PD_NAN_SEED, PD_INF_SEED, PD_NULL_SEED, PD_NULL_OUT,
+       PD_NULL_U, PD_ZERO, PD_ALL_STATES, PD_OUTPUTS_INPUTS, PD_HUGE_SEED, N_PO };
+static const char *po_names[] = {
+    "fmi2NewDiscreteStates with NULL eventInfo", "fmi2CompletedIntegratorStep with NULL enterEventMode",
+    "fmi2CompletedIntegratorStep with NULL terminateSimulation", "fmi2CompletedIntegratorStep with both NULL",
+    "fmi2GetDirectionalDerivative nUnknown=2^40 with NULL arrays",
+    "fmi2GetDirectionalDerivative nKnown=2^40 with NULL arrays",
+    "fmi2GetDirectionalDerivative nUnknown=2^40 with 2-element arrays",
+    "fmi2GetDirectionalDerivative nKnown=2^40 with 2-element arrays",
+    "fmi2GetDirectionalDerivative nUnknown=SIZE_MAX with 2-element arrays",
+    "fmi2GetDirectionalDerivative nKnown=SIZE_MAX with 2-element arrays",
+    "fmi2GetDirectionalDerivative unknown vr 0xFFFFFFFF", "fmi2GetDirectionalDerivative known vr 0xFFFFFFFF",
+    "fmi2GetDirectionalDerivative unknown vr nVars (one past the last)",
+    "fmi2GetDirectionalDerivative a parameter as known", "fmi2GetDirectionalDerivative an output as known",
+    "fmi2GetDirectionalDerivative an input as unknown", "fmi2GetDirectionalDerivative a state as unknown",
+    "fmi2GetDirectionalDerivative NaN seed", "fmi2GetDirectionalDerivative inf seed",
+    "fmi2GetDirectionalDerivative NULL seed", "fmi2GetDirectionalDerivative NULL result",
+    "fmi2GetDirectionalDerivative NULL unknowns", "fmi2GetDirectionalDerivative 0 unknowns and knowns, NULL",
+    "fmi2GetDirectionalDerivative every derivative along every state",
+    "fmi2GetDirectionalDerivative every Real output along every input",
+    "fmi2GetDirectionalDerivative seed 1e300"};
+_Static_assert(TABLE_SIZE(po_names) == N_PO, "po_names");
+
+static int po_applies(int po) {
+    switch (po) {
+    case PD_PARAM_K: return first_var(T_REAL, is_param) >= 0;
+    case PD_OUTPUT_K: return first_var(T_REAL, is_output) >= 0;
+    case PD_INPUT_U: return first_var(T_REAL, is_input) >= 0;
+    case PD_OUTPUTS_INPUTS: return first_var(T_REAL, is_input) >= 0 && first_var(T_REAL, is_output) >= 0;
+    default: return 1;
+    }
+}
+
+/* k->a: the case, k->c: the state (event or continuous-time mode). */
+static void run_me_other_pointer(const Case *k) {
+    int po = k->a;
+    double t;
+    fmi2Component c = me_inst();
+    me_reach(c, k->c, &t);
+    fmi2Status s = fmi2OK;
+    int exp = EXP_ERROR;
+    fmi2Boolean b = 0;
+    fmi2ValueReference *u2 = guarded(2 * sizeof(fmi2ValueReference)), *k2 = guarded(2 * sizeof(fmi2ValueReference));
+    fmi2Real *s2 = guarded(2 * sizeof(fmi2Real)), *o2 = guarded(2 * sizeof(fmi2Real));
+    u2[0] = u2[1] = me_nx ? me_dvr[0] : 0;
+    k2[0] = k2[1] = me_nx ? me_xvr[0] : 0;
+    s2[0] = s2[1] = 1;
+    size_t huge = (size_t)1 << 40;
+    switch (po) {
+    case PO_NDS_NULL: s = W_NewDiscreteStates(c, NULL); break;
+    case PO_CIS_NULL_ENTER: s = W_CompletedIntegratorStep(c, 1, NULL, &b); break;
+    case PO_CIS_NULL_TERM: s = W_CompletedIntegratorStep(c, 1, &b, NULL); break;
+    case PO_CIS_NULL_BOTH: s = W_CompletedIntegratorStep(c, 0, NULL, NULL); break;
+    case PD_HUGE_U_NULL: s = W_GetDirectionalDerivative(c, NULL, huge, k2, 1, s2, NULL); break;
+    case PD_HUGE_K_NULL: s = W_GetDirectionalDerivative(c, u2, 1, NULL, huge, NULL, o2); break;
+    case PD_HUGE_U_SHORT: s = W_GetDirectionalDerivative(c, u2, huge, k2, 1, s2, o2); break;
+    case PD_HUGE_K_SHORT: s = W_GetDirectionalDerivative(c, u2, 1, k2, huge, s2, o2); break;
+    case PD_MAX_U_SHORT: s = W_GetDirectionalDerivative(c, u2, SIZE_MAX, k2, 1, s2, o2); break;
+    case PD_MAX_K_SHORT: s = W_GetDirectionalDerivative(c, u2, 1, k2, SIZE_MAX, s2, o2); break;
+    case PD_BAD_U: u2[0] = 0xFFFFFFFFu; s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2); break;
+    case PD_BAD_K: k2[0] = 0xFFFFFFFFu; s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2); break;
+    case PD_NVARS_U: u2[0] = nvars_vr; s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2); break;
+    case PD_PARAM_K:
+        exp = EXP_REFUSE;
+        k2[0] = vars[first_var(T_REAL, is_param)].vr;
+        s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2);
+        break;
+    case PD_OUTPUT_K:
+        exp = EXP_REFUSE;
+        k2[0] = vars[first_var(T_REAL, is_output)].vr;
+        s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2);
+        break;
+    case PD_INPUT_U:
+        exp = EXP_REFUSE;
+        u2[0] = vars[first_var(T_REAL, is_input)].vr;
+        s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2);
+        break;
+    case PD_STATE_U:
+        exp = EXP_REFUSE;
+        u2[0] = me_nx ? me_xvr[0] : 0;
+        s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2);
+        break;
+    case PD_NAN_SEED: exp = EXP_REFUSE; s2[0] = NAN; s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2); break;
+    case PD_INF_SEED: exp = EXP_REFUSE; s2[0] = INFINITY; s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2); break;
+    case PD_NULL_SEED: s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, NULL, o2); break;
+    case PD_NULL_OUT: s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, NULL); break;
+    case PD_NULL_U: s = W_GetDirectionalDerivative(c, NULL, 1, k2, 1, s2, o2); break;
+    case PD_ZERO: exp = EXP_ANY; s = W_GetDirectionalDerivative(c, NULL, 0, NULL, 0, NULL, NULL); break;
+    case PD_HUGE_SEED:
+        exp = EXP_ANY;
+        s2[0] = 1e300;
+        s = W_GetDirectionalDerivative(c, u2, 1, k2, 1, s2, o2);
+        me_finite(s, o2, 1, "the directional derivative", 0);
+        break;
+    case PD_ALL_STATES: case PD_OUTPUTS_INPUTS: {
+        /* The whole Jacobian along a seed of ones: finite where it is returned with fmi2OK. */
+        exp = me_cap_dirder ? EXP_ANY : EXP_ERROR;
+        fmi2ValueReference *u = calloc((size_t)ncls[T_REAL] + 2 * (size_t)me_nx + 1, sizeof *u);
+        fmi2ValueReference *kn = calloc((size_t)ncls[T_REAL] + 2 * (size_t)me_nx + 1, sizeof *kn);
+        size_t nu = 0, nk = 0;
+        if (!u || !kn) fail(K_SETUP, "calloc");
+        if (po == PD_ALL_STATES) {
+            for (int i = 0; i < me_nx; i++) u[nu++] = me_dvr[i], kn[nk++] = me_xvr[i];
+        } else {
+            for (int i = 0; i < ncls[T_REAL]; i++) {
+                const Var *w = &vars[cidx[T_REAL][i]];
+                if (w->causality == C_OUTPUT) u[nu++] = w->vr;
+                if (w->causality == C_INPUT) kn[nk++] = w->vr;
+            }
+        }
+        for (size_t i = 0; i < nk; i++) me_seed[i] = 1;
+        s = W_GetDirectionalDerivative(c, u, nu, kn, nk, me_seed, me_out);
+        me_finite(s, me_out, nu, "the directional derivative", 0);
+        free(u);
+        free(kn);
+        break;
+    }
+    default: break;
+    }
+    me_expect(c, s, exp, po_names[po]);
+    me_reads(c, po_names[po]);
+    W_FreeInstance(c);
+}
+
+/* The Model Exchange functions with a NULL instance. */
+static void run_me_null_instance(const Case *k) {
+    fmi2Real x[2] = {0, 0};
+    fmi2EventInfo e;
+    fmi2Boolean a = 0, b = 0;
+    fmi2Status s;
+    switch (k->a) {
+    case 0: s = W_EnterEventMode(NULL); break;
+    case 1: s = W_NewDiscreteStates(NULL, &e); break;
+    case 2: s = W_EnterContinuousTimeMode(NULL); break;
+    case 3: s = W_CompletedIntegratorStep(NULL, 1, &a, &b); break;
+    case 4: s = W_SetTime(NULL, 0); break;
+    case 5: s = W_SetContinuousStates(NULL, x, 1); break;
+    case 6: s = W_GetDerivatives(NULL, x, 1); break;
+    case 7: s = W_GetEventIndicators(NULL, x, 1); break;
+    case 8: s = W_GetContinuousStates(NULL, x, 1); break;
+    default: s = W_GetNominalsOfContinuousStates(NULL, x, 1); break;
+    }
+    expect(s, EXP_ERROR, "NULL instance");
+}
+#define N_ME_FUNCS 10
+static const char *me_func_names[N_ME_FUNCS] = {
+    "fmi2EnterEventMode", "fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode", "fmi2CompletedIntegratorStep",
+    "fmi2SetTime", "fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates", "fmi2GetNominalsOfContinuousStates"};
+
+/* --- me-cross: one interface's functions and states in the other's instance --- */
+
+/* k->a: a Model Exchange function, called on a Co-Simulation instance in k->b (0
+ * initialization mode, 1 step mode): fmi2Error with a message, and the instance still runs
+ * after fmi2Reset. */
+static void run_me_on_cs(const Case *k) {
+    double t = 0;
+    fmi2Component c;
+    if (k->b) {
+        c = default_run(&t, 1);
+    } else {
+        c = inst();
+        must(W_SetupExperiment(c, 0, 0, 0, 0, 0), "the setup");
+        must(W_EnterInitializationMode(c), "the setup");
+    }
+    fmi2EventInfo e;
+    fmi2Boolean a = 0, b = 0;
+    size_t nx = (size_t)me_nx, nz = (size_t)md_nz;
+    fmi2Status s;
+    switch (k->a) {
+    case 0: s = W_EnterEventMode(c); break;
+    case 1: s = W_NewDiscreteStates(c, &e); break;
+    case 2: s = W_EnterContinuousTimeMode(c); break;
+    case 3: s = W_CompletedIntegratorStep(c, 1, &a, &b); break;
+    case 4: s = W_SetTime(c, t + 1e-6); break;
+    case 5:
+        g_notrace = 1;
+        memset(me_x, 0, sizeof *me_x * (nx + 1));
+        g_notrace = 0;
+        g_me_avail = nx;
+        s = W_SetContinuousStates(c, me_x, nx);
+        break;
+    case 6: s = W_GetDerivatives(c, me_dx, nx); break;
+    case 7: s = W_GetEventIndicators(c, me_z, nz); break;
+    case 8: s = W_GetContinuousStates(c, me_x, nx); break;
+    default: s = W_GetNominalsOfContinuousStates(c, me_nom, nx); break;
+    }
+    me_expect(c, s, EXP_ERROR, "a Model Exchange function on a Co-Simulation instance");
+    must(W_Reset(c), "fmi2Reset after the refused call");
+    W_FreeInstance(c);
+    c = default_run(&t, 2);
+    W_FreeInstance(c);
+}
+
+/* FMU states across the interfaces. A state taken while one interface runs (step mode, event
+ * or continuous-time mode) must be refused by an instance of the other (at
+ * fmi2DeSerializeFMUstate or at fmi2SetFMUstate); one taken outside of that (instantiated,
+ * initialization mode, terminated) may be taken, and the instance must then still run. */
+enum { XS_ME_EVENT_SER, XS_ME_CT_SER, XS_ME_CT_PTR, XS_CS_STEP_SER_EVENT, XS_CS_STEP_SER_CT, XS_CS_STEP_PTR,
+       XS_ME_INST_SER, XS_ME_INIT_SER, XS_ME_TERM_SER, XS_CS_INST_SER, XS_CS_INIT_SER, XS_CS_TERM_SER,
+       XS_ME_CT_SER_ME, N_XS };
+static const char *xs_names[] = {
+    "an event-mode state serialized into a Co-Simulation instance",
+    "a continuous-time-mode state serialized into a Co-Simulation instance",
+    "a continuous-time-mode state handed to a Co-Simulation instance",
+    "a step-mode state serialized into a Model Exchange instance in event mode",
+    "a step-mode state serialized into a Model Exchange instance in continuous-time mode",
+    "a step-mode state handed to a Model Exchange instance",
+    "a Model Exchange state of instantiated serialized into a Co-Simulation instance",
+    "a Model Exchange state of initialization mode serialized into a Co-Simulation instance",
+    "a Model Exchange state of terminated serialized into a Co-Simulation instance",
+    "a Co-Simulation state of instantiated serialized into a Model Exchange instance",
+    "a Co-Simulation state of initialization mode serialized into a Model Exchange instance",
+    "a Co-Simulation state of terminated serialized into a Model Exchange instance",
+    "a continuous-time-mode state serialized into another Model Exchange instance (control)"};
+_Static_assert(TABLE_SIZE(xs_names) == N_XS, "xs_names");
+
+static void cs_reach(fmi2Component c, int which, double *t) {
+    /* which: 0 instantiated, 1 initialization mode, 2 step mode, 3 terminated */
+    *t = 0;
+    if (which == 0) return;
+    must(W_SetupExperiment(c, 0, 0, 0, 0, 0), "the setup");
+    must(W_EnterInitializationMode(c), "the setup");
+    if (which == 1) return;
+    fmi2Status st = W_ExitInitializationMode(c);
+    must(st, "the initialization");
+    check_outputs(c, "fmi2ExitInitializationMode", st);
+    for (int i = 0; i < 2; i++, *t += 1e-4) must(W_DoStep(c, *t, 1e-4, 1), "steps of 1e-4 s");
+    if (which == 3) must(W_Terminate(c), "fmi2Terminate");
+}
+
+static char *serialize(fmi2Component c, fmi2FMUstate s, size_t *n) {
+    must(W_SerializedFMUstateSize(c, s, n), "fmi2SerializedFMUstateSize");
+    char *b = malloc(*n ? *n : 1);
+    if (!b) fail(K_SETUP, "malloc");
+    must(W_SerializeFMUstate(c, s, b, *n), "fmi2SerializeFMUstate");
+    return b;
+}
+
+static void run_me_cross_state(const Case *k) {
+    int xs = k->a;
+    if (!(cap_getset && cap_serialize && me_cap_getset && me_cap_serialize)) return;
+    double t = 0, t2 = 0;
+    int from_me = xs <= XS_ME_CT_PTR || (xs >= XS_ME_INST_SER && xs <= XS_ME_TERM_SER) || xs == XS_ME_CT_SER_ME;
+    int running = xs <= XS_CS_STEP_PTR;
+    int by_pointer = xs == XS_ME_CT_PTR || xs == XS_CS_STEP_PTR;
+    fmi2Component src = from_me ? me_inst() : inst();
+    g_c2 = NULL;
+    if (from_me) {
+        static const int from[] = {MS_EVENT, MS_CT, MS_CT};
+        int S = xs <= XS_ME_CT_PTR ? from[xs] : xs == XS_ME_INST_SER ? MS_INST : xs == XS_ME_INIT_SER ? MS_INIT
+                : xs == XS_ME_TERM_SER ? MS_TERM : MS_CT;
+        me_reach(src, S, &t);
+    } else {
+        int which = xs <= XS_CS_STEP_PTR ? 2 : xs == XS_CS_INST_SER ? 0 : xs == XS_CS_INIT_SER ? 1 : 3;
+        cs_reach(src, which, &t);
+    }
+    fmi2FMUstate st = NULL, st2 = NULL;
+    must(W_GetFMUstate(src, &st), "fmi2GetFMUstate");
+    size_t n = 0;
+    char *blob = serialize(src, st, &n);
+    /* The other instance, made in the state the case names. */
+    int dst_me = xs == XS_ME_CT_SER_ME ? 1 : !from_me;
+    fmi2Component dst = dst_me ? me_inst() : inst();
+    g_c2 = dst;
+    if (dst_me) me_reach(dst, xs == XS_CS_STEP_SER_EVENT ? MS_EVENT : MS_CT, &t2);
+    else cs_reach(dst, 2, &t2);
+    fmi2Status s;
+    if (by_pointer) {
+        s = W_SetFMUstate(dst, st);
+        me_expect(dst, s, EXP_REFUSE, xs_names[xs]);
+    } else {
+        blob_label = from_me ? "a serialized Model Exchange state" : "a serialized Co-Simulation state";
+        s = W_DeSerializeFMUstate(dst, blob, n, &st2);
+        me_logged(dst, s);
+        if (xs == XS_ME_CT_SER_ME) must(s, "deserializing a Model Exchange state in another Model Exchange instance");
+        if (okish(s)) {
+            s = W_SetFMUstate(dst, st2);
+            if (xs == XS_ME_CT_SER_ME) must(s, "restoring a Model Exchange state into another Model Exchange instance");
+            else if (running) me_expect(dst, s, EXP_REFUSE, xs_names[xs]);
+            else me_logged(dst, s);
+        }
+    }
+    /* Whatever was taken: the instance reads sanely, and runs again after fmi2Reset. */
+    if (okish(s) && xs == XS_ME_CT_SER_ME) {
+        must(me_step(dst, &t, 1e-6, NULL), "an Euler step from the restored state");
+    }
+    if (dst_me) me_reads(dst, "the state exchange");
+    else {
+        g_readall = 1;
+        fmi2Status g = W_GetReal(dst, cvr[T_REAL], (size_t)ncls[T_REAL], rbuf);
+        g_readall = 0;
+        me_logged(dst, g);
+        me_finite(g, rbuf, (size_t)ncls[T_REAL], "a Real variable", 0);
+    }
+    must(dst_me ? me_reset(dst) : W_Reset(dst), "fmi2Reset of the receiving instance");
+    if (dst_me) {
+        me_reach(dst, MS_CT, &t2);
+        must(me_step(dst, &t2, 1e-6, NULL), "an Euler step after fmi2Reset");
+    } else {
+        cs_reach(dst, 2, &t2);
+    }
+    if (st2) W_FreeFMUstate(dst, &st2);
+    W_FreeFMUstate(src, &st);
+    free(blob);
+    W_FreeInstance(dst);
+    W_FreeInstance(src);
+    g_c2 = NULL;
+}
+
+/* --- me-random: seeded random Model Exchange sequences --- */
+enum { MR_SETTIME, MR_SETX, MR_GETDER, MR_GETZ, MR_GETX, MR_NOM, MR_COMPLETED, MR_ENTER_EVENT, MR_NEWDISC,
+       MR_ENTER_CT, MR_SETR_INPUT, MR_SETR, MR_GETR, MR_GETSTATE, MR_SETSTATE, MR_SERDES, MR_DIRDER,
+       MR_TERMINATE, MR_RESET, MR_SETUP, MR_ENTER_INIT, MR_EXIT_INIT, MR_DOSTEP, MR_REINST, N_MR };
+
+static int me_natural_op(int S) {
+    uint64_t x = rnd(100);
+    switch (S) {
+    case MS_INST: return x < 45 ? MR_SETUP : x < 90 ? MR_ENTER_INIT : MR_SETR;
+    case MS_INIT: return x < 35 ? MR_SETR : x < 85 ? MR_EXIT_INIT : MR_GETR;
+    case MS_EVENT:
+        return x < 35 ? MR_NEWDISC : x < 65 ? MR_ENTER_CT : x < 75 ? MR_SETTIME : x < 85 ? MR_GETZ
+               : x < 90 ? MR_SETR : x < 95 ? MR_GETSTATE : MR_GETDER;
+    case MS_CT:
+        return x < 22 ? MR_SETTIME : x < 44 ? MR_SETX : x < 58 ? MR_GETDER : x < 72 ? MR_GETZ : x < 80 ? MR_COMPLETED
+               : x < 88 ? MR_ENTER_EVENT : x < 92 ? MR_GETX : x < 95 ? MR_SETR_INPUT : x < 97 ? MR_GETSTATE
+               : MR_SETSTATE;
+    case MS_TERM: return x < 60 ? MR_RESET : MR_GETR;
+    default: return x < 70 ? MR_RESET : MR_GETR;
+    }
+}
+
+static void me_track(int *S, fmi2Status s) {
+    if (s == fmi2Error) *S = MS_ERR;
+    else if (s == fmi2Discard && *S != MS_CT && *S != MS_EVENT) *S = MS_UNKNOWN;
+}
+
+static void run_me_random(const Case *k) {
+    rng = k->seed;
+    int S = MS_INST;
+    double t = 0, ts[2] = {0, 0};
+    int have_x = 0;
+    fmi2FMUstate slot[2] = {NULL, NULL};
+    fmi2EventInfo e;
+    fmi2Component c = me_inst();
+    int ncalls = 1 + (int)rnd(60);
+    for (int call = 0; call < ncalls; call++) {
+        int op = chance(80) ? me_natural_op(S) : (int)rnd(N_MR);
+        fmi2Status s = fmi2OK;
+        int exp = EXP_ANY;
+        char why[160];
+        snprintf(why, sizeof why, "Model Exchange state %s", S == MS_UNKNOWN ? "unknown" : ms_names[S]);
+        switch (op) {
+        case MR_SETTIME: {
+            static const double hs[] = {1e-6, 1e-6, 1e-6, 1e-9, 1e-4, 0, 1e-3, 5e-324, 1e-2};
+            double tt = t + hs[rnd(9)];
+            if (chance(5)) {
+                static const double bad[] = {NAN, INFINITY, -1, 1e300, -1e-3};
+                tt = bad[rnd(5)];
+            }
+            exp = isfinite(tt) ? me_expect_for(MF_SETTIME, S, NULL) : EXP_REFUSE;
+            s = W_SetTime(c, tt);
+            me_expect(c, s, exp, why);
+            if (okish(s)) t = tt;
+            break;
+        }
+        case MR_SETX: {
+            if (!have_x) {
+                memset(me_x, 0, sizeof *me_x * (size_t)me_nx);
+                if (S != MS_INST && S != MS_UNKNOWN) {
+                    s = W_GetContinuousStates(c, me_x, (size_t)me_nx);
+                    me_expect(c, s, me_expect_for(MF_GETX, S, NULL), why);
+                    me_finite(s, me_x, (size_t)me_nx, "the state", 1);
+                    me_track(&S, s);
+                    if (!okish(s)) memset(me_x, 0, sizeof *me_x * (size_t)me_nx);
+                }
+                s = W_GetNominalsOfContinuousStates(c, me_nom, (size_t)me_nx);
+                me_logged(c, s);
+                me_track(&S, s);
+                if (!okish(s))
+                    for (int i = 0; i < me_nx; i++) me_nom[i] = 1;
+                have_x = 1;
+            }
+            /* Near the current states: a relative perturbation of 1e-12 to 1e-1 of the nominal
+             * in a few slots, now and then one slot at an extreme value. */
+            for (int i = 0; i < me_nx; i++)
+                if (chance(30)) {
+                    double scale = pow(10.0, -(double)(1 + rnd(12)));
+                    double sign = chance(50) ? 1.0 : -1.0;
+                    me_x[i] += sign * scale * (isfinite(me_nom[i]) && me_nom[i] > 0 ? me_nom[i] : 1.0);
+                }
+            if (me_nx && chance(5)) me_x[rnd((uint64_t)me_nx)] = me_state_values[rnd(N_ME_STATE_VALUES)];
+            exp = me_expect_for(MF_SETX, S, NULL);
+            g_me_avail = (size_t)me_nx;
+            s = W_SetContinuousStates(c, me_x, (size_t)me_nx);
+            me_expect(c, s, exp, why);
+            if (!okish(s)) have_x = 0;
+            break;
+        }
+        case MR_GETDER:
+            exp = me_expect_for(MF_GETDER, S, NULL);
+            s = W_GetDerivatives(c, me_dx, (size_t)me_nx);
+            me_expect(c, s, exp, why);
+            me_finite(s, me_dx, (size_t)me_nx, "the derivative", 1);
+            break;
+        case MR_GETZ:
+            exp = me_expect_for(MF_GETZ, S, NULL);
+            s = W_GetEventIndicators(c, me_z, (size_t)md_nz);
+            me_expect(c, s, exp, why);
+            me_finite(s, me_z, (size_t)md_nz, "event indicator", 0);
+            break;
+        case MR_GETX:
+            exp = me_expect_for(MF_GETX, S, NULL);
+            s = W_GetContinuousStates(c, me_x, (size_t)me_nx);
+            me_expect(c, s, exp, why);
+            me_finite(s, me_x, (size_t)me_nx, "the state", 1);
+            have_x = okish(s);
+            break;
+        case MR_NOM:
+            s = W_GetNominalsOfContinuousStates(c, me_nom, (size_t)me_nx);
+            me_logged(c, s);
+            me_finite(s, me_nom, (size_t)me_nx, "the nominal", 1);
+            break;
+        case MR_COMPLETED: {
+            fmi2Boolean en = 0, te = 0;
+            exp = me_expect_for(MF_COMPLETED, S, NULL);
+            s = W_CompletedIntegratorStep(c, (int)rnd(2), &en, &te);
+            me_expect(c, s, exp, why);
+            break;
+        }
+        case MR_ENTER_EVENT:
+            exp = me_expect_for(MF_ENTER_EVENT, S, NULL);
+            s = W_EnterEventMode(c);
+            me_expect(c, s, exp, why);
+            if (okish(s) && S != MS_UNKNOWN) S = MS_EVENT;
+            break;
+        case MR_NEWDISC:
+            exp = me_expect_for(MF_NEWDISC, S, NULL);
+            memset(&e, 0, sizeof e);
+            s = W_NewDiscreteStates(c, &e);
+            me_expect(c, s, exp, why);
+            if (okish(s)) have_x = 0;
+            break;
+        case MR_ENTER_CT:
+            exp = me_expect_for(MF_ENTER_CT, S, NULL);
+            s = W_EnterContinuousTimeMode(c);
+            me_expect(c, s, exp, why);
+            if (okish(s) && S != MS_UNKNOWN) S = MS_CT;
+            break;
+        case MR_SETR_INPUT: case MR_SETR: {
+            fmi2ValueReference vr[3];
+            const Var *vv[3];
+            int bad = 0;
+            size_t n = 1;
+            if (op == MR_SETR_INPUT) {
+                int vi = first_var(T_REAL, is_input);
+                if (vi < 0) break;
+                vi = cidx[T_REAL][rnd((uint64_t)ncls[T_REAL])];
+                for (int tries = 0; tries < 50 && vars[vi].causality != C_INPUT; tries++)
+                    vi = cidx[T_REAL][rnd((uint64_t)ncls[T_REAL])];
+                if (vars[vi].causality != C_INPUT) vi = first_var(T_REAL, is_input);
+                vr[0] = vars[vi].vr;
+                vv[0] = &vars[vi];
+            } else {
+                n = chance(80) ? 1 : 1 + rnd(3);
+                pick_vrs(T_REAL, 1, vr, vv, n, &bad);
+            }
+            fmi2Real rv[3];
+            exp = EXP_ANY;
+            for (size_t i = 0; i < n; i++) {
+                if (me_expect_set(vv[i], S) == EXP_ERROR) exp = EXP_ERROR;
+                rv[i] = vv[i] ? pick_real(vv[i]) : 0;
+                if (vv[i] && !isfinite(rv[i]) && exp == EXP_ANY) exp = EXP_REFUSE;
+            }
+            s = W_SetReal(c, vr, n, rv);
+            me_expect(c, s, exp, bad ? "an invalid value reference" : why);
+            break;
+        }
+        case MR_GETR: {
+            size_t n = 1 + rnd(4);
+            fmi2ValueReference vr[4];
+            const Var *vv[4];
+            int bad;
+            pick_vrs(T_REAL, 0, vr, vv, n, &bad);
+            fmi2Real rv[4];
+            exp = bad ? EXP_ERROR : me_expect_for(MF_GETR, S, NULL);
+            s = W_GetReal(c, vr, n, rv);
+            me_expect(c, s, exp, bad ? "an invalid value reference" : why);
+            me_finite(s, rv, n, "the value", 0);
+            break;
+        }
+        case MR_GETSTATE: {
+            int j = (int)rnd(2);
+            exp = me_expect_for(MF_GETSTATE, S, NULL);
+            s = W_GetFMUstate(c, &slot[j]);
+            me_expect(c, s, exp, why);
+            if (okish(s)) ts[j] = t;
+            break;
+        }
+        case MR_SETSTATE: {
+            int j = (int)rnd(2);
+            exp = slot[j] ? (S == MS_UNKNOWN ? EXP_ANY : me_expect_for(MF_SETSTATE, S, NULL)) : EXP_ERROR;
+            s = W_SetFMUstate(c, slot[j]);
+            me_expect(c, s, exp, slot[j] ? why : "NULL state");
+            if (okish(s)) S = MS_UNKNOWN, t = ts[j], have_x = 0;
+            break;
+        }
+        case MR_SERDES: {
+            int j = (int)rnd(2);
+            if (!slot[j]) break;
+            size_t n = 0;
+            s = W_SerializedFMUstateSize(c, slot[j], &n);
+            me_logged(c, s);
+            if (!okish(s) || n == 0 || n > BLOB_MAX) break;
+            char *b = malloc(n);
+            if (!b) break;
+            s = W_SerializeFMUstate(c, slot[j], b, n);
+            me_logged(c, s);
+            if (okish(s)) {
+                if (slot[1 - j]) W_FreeFMUstate(c, &slot[1 - j]);
+                slot[1 - j] = NULL;
+                blob_label = "the state just serialized";
+                s = W_DeSerializeFMUstate(c, b, n, &slot[1 - j]);
+                me_expect(c, s, S == MS_ERR || S == MS_UNKNOWN ? EXP_ANY : EXP_OK, "a state just serialized");
+                if (okish(s)) ts[1 - j] = ts[j];
+                else slot[1 - j] = NULL;
+            }
+            free(b);
+            break;
+        }
+        case MR_DIRDER: {
+            if (!me_nx) break;
+            fmi2ValueReference u = me_dvr[rnd((uint64_t)me_nx)], kn = me_xvr[rnd((uint64_t)me_nx)];
+            fmi2Real dv = chance(90) ? 1.0 : me_state_values[rnd(N_ME_STATE_VALUES)], out = 0;
+            exp = me_expect_for(MF_DIRDER, S, NULL);
+            if (!isfinite(dv) && exp == EXP_ANY) exp = EXP_REFUSE;
+            s = W_GetDirectionalDerivative(c, &u, 1, &kn, 1, &dv, &out);
+            me_expect(c, s, exp, why);
+            me_finite(s, &out, 1, "the directional derivative", 0);
+            break;
+        }
+        case MR_TERMINATE:
+            exp = me_expect_for(MF_TERMINATE, S, NULL);
+            s = W_Terminate(c);
+            me_expect(c, s, exp, why);
+            if (okish(s) && S != MS_UNKNOWN) S = MS_TERM;
+            break;
+        case MR_RESET:
+            s = me_reset(c);
+            me_logged(c, s);
+            if (okish(s)) S = MS_INST, t = 0, have_x = 0;
+            break;
+        case MR_SETUP: {
+            static const double t0s[] = {0, 0, 0, 1.5, -1, NAN, 1e300};
+            double t0 = t0s[rnd(7)];
+            exp = isfinite(t0) ? me_expect_for(MF_SETUP, S, NULL) : EXP_REFUSE;
+            if (exp == EXP_ERROR) exp = EXP_ERROR;
+            s = W_SetupExperiment(c, (int)rnd(2), 1e-6, t0, 0, 0);
+            me_expect(c, s, exp, why);
+            if (okish(s)) t = t0;
+            break;
+        }
+        case MR_ENTER_INIT:
+            exp = me_expect_for(MF_ENTER_INIT, S, NULL);
+            s = W_EnterInitializationMode(c);
+            me_expect(c, s, exp, why);
+            if (okish(s) && S != MS_UNKNOWN) S = MS_INIT;
+            break;
+        case MR_EXIT_INIT:
+            exp = me_expect_for(MF_EXIT_INIT, S, NULL);
+            s = W_ExitInitializationMode(c);
+            me_expect(c, s, exp, why);
+            if (okish(s) && S != MS_UNKNOWN) S = MS_EVENT;
+            if (okish(s)) me_reads(c, "fmi2ExitInitializationMode");
+            break;
+        case MR_DOSTEP:
+            s = W_DoStep(c, t, 1e-4, 1);
+            me_expect(c, s, EXP_ERROR, "fmi2DoStep on a Model Exchange instance");
+            break;
+        default:
+            for (int j = 0; j < 2; j++)
+                if (slot[j]) W_FreeFMUstate(c, &slot[j]);
+            W_FreeInstance(c);
+            c = me_inst();
+            S = MS_INST, t = 0, have_x = 0;
+            break;
+        }
+        me_track(&S, s);
+    }
+    me_reads(c, "the sequence");
+    for (int j = 0; j < 2; j++)
+        if (slot[j]) W_FreeFMUstate(c, &slot[j]);
+    W_FreeInstance(c);
+}
+
+/* --- me-euler: a master integrating with explicit Euler through the events --- */
+static const double me_euler_h[] = {1e-6, 1e-5, 1e-4};
+#define N_ME_EULER_H ((int)(sizeof me_euler_h / sizeof me_euler_h[0]))
+static const char *const me_drive_names[] = {"inputs at their start values", "every Real input at start + 10",
+                                             "every Real input at start - 10", "every Real input at start + 1e4",
+                                             "every Real input at start - 1e4", "from the negated start states"};
+static const double me_drive_offsets[] = {0, 10, -10, 1e4, -1e4, 0};
+#define N_ME_DRIVES 6
+
+/* k->a: the step size, k->b: the inputs. Every call returns; the values returned with fmi2OK are
+ * finite. State events: a sign change of an event indicator over a step; time events:
+ * nextEventTime, stepped onto. The loop's own calls are not traced (they would overflow the
+ * trace): each event and refusal is, and a failing call is always named. */
+static void run_me_euler(const Case *k) {
+    double h = me_euler_h[k->a], t = 0;
+    fmi2EventInfo e;
+    fmi2Component c = me_inst();
+    set_other_base(c, me_euler_base_arg, n_me_euler_base);
+    must(W_SetupExperiment(c, 0, 0, 0, 0, 0), "the setup");
+    must(W_EnterInitializationMode(c), "the setup");
+    if (k->b) {
+        for (int i = 0; i < ncls[T_REAL]; i++) {
+            const Var *v = &vars[cidx[T_REAL][i]];
+            if (v->causality != C_INPUT) continue;
+            fmi2ValueReference vr = v->vr;
+            fmi2Real x = (v->has_start ? v->start : 0) + me_drive_offsets[k->b];
+            if (v->has_min && x < v->min) x = v->min;
+            if (v->has_max && x > v->max) x = v->max;
+            fmi2Status s = W_SetReal(c, &vr, 1, &x);
+            me_logged(c, s);
+        }
+    }
+    fmi2Status s = W_ExitInitializationMode(c);
+    must(s, "the initialization");
+    check_outputs(c, "fmi2ExitInitializationMode", s);
+    s = me_event_iteration(c, &e);
+    must(s, "the event iteration");
+    must(W_EnterContinuousTimeMode(c), "continuous-time mode");
+    int has_next = e.nextEventTimeDefined;
+    double next = e.nextEventTime;
+    long events = 0, steps = 0;
+    if (k->b == N_ME_DRIVES - 1 && me_nx) {
+        /* Every state negated (the speeds and deflections reversed): the drive runs into its
+         * backlash at once. */
+        must(W_GetContinuousStates(c, me_x, (size_t)me_nx), "the states");
+        for (int i = 0; i < me_nx; i++) me_x[i] = -me_x[i];
+        g_me_avail = (size_t)me_nx;
+        s = W_SetContinuousStates(c, me_x, (size_t)me_nx);
+        me_logged(c, s);
+        if (!okish(s)) {
+            W_FreeInstance(c);
+            return;
+        }
+    }
+    if (md_nz) {
+        s = W_GetEventIndicators(c, me_z, (size_t)md_nz);
+        must(s, "the event indicators");
+        me_finite(s, me_z, (size_t)md_nz, "event indicator", 0);
+    }
+    g_notrace = 1;
+    for (long n = 0; n < opt_me_euler_steps; n++) {
+        double hh = h;
+        int time_event = has_next && t + h >= next && next > t;
+        if (time_event) hh = next - t;
+        fmi2Boolean enter = 0;
+        s = me_step(c, &t, hh, &enter);
+        if (!okish(s)) break;
+        steps++;
+        int state_event = 0;
+        if (md_nz) {
+            s = W_GetEventIndicators(c, me_z2, (size_t)md_nz);
+            me_logged(c, s);
+            me_finite(s, me_z2, (size_t)md_nz, "event indicator", 0);
+            if (!okish(s)) break;
+            for (int i = 0; i < md_nz; i++)
+                if ((me_z[i] > 0) != (me_z2[i] > 0)) state_event = 1;
+            memcpy(me_z, me_z2, sizeof *me_z * (size_t)md_nz);
+        }
+        if (state_event || time_event || enter) {
+            /* The first 100 events are traced with their calls. */
+            int traced = events < 100;
+            g_notrace = !traced;
+            if (traced)
+                tr("    [Euler step %ld, t = %.17g: %s event]\n", n, t,
+                   state_event ? "state" : time_event ? "time" : "step");
+            if (events == 100) tr("    [more events, not traced]\n");
+            events++;
+            s = W_EnterEventMode(c);
+            me_logged(c, s);
+            if (!okish(s)) break;
+            s = me_event_iteration(c, &e);
+            if (!okish(s)) break;
+            has_next = e.nextEventTimeDefined;
+            next = e.nextEventTime;
+            s = W_EnterContinuousTimeMode(c);
+            me_logged(c, s);
+            if (!okish(s)) break;
+            if (md_nz) {
+                s = W_GetEventIndicators(c, me_z, (size_t)md_nz);
+                me_logged(c, s);
+                me_finite(s, me_z, (size_t)md_nz, "event indicator", 0);
+                if (!okish(s)) break;
+            }
+            g_notrace = 1;
+        }
+        if (n % 500 == 0) {
+            me_reads(c, "Euler steps");
+            g_notrace = 1;
+        }
+    }
+    g_notrace = 0;
+    tr("    [%ld Euler steps of %g s to t = %.17g, %ld events; stopped by %s]\n", steps, h, t, events,
+       okish(s) ? "the step bound" : sname(s));
+    me_reads(c, "the Euler run");
+    cur->aux_valid = 1;
+    cur->aux = (int)(events > INT_MAX ? INT_MAX : events);
+    W_FreeInstance(c);
+}
+
+static void me_child(const Case *k) {
+    switch (k->cat) {
+    case CAT_ME_STATES: run_me_state(k); break;
+    case CAT_ME_VALUES:
+        if (k->var == -20) run_me_value(k);
+        else run_me_time(k);
+        break;
+    case CAT_ME_POINTERS:
+        if (k->var == -30) run_me_array(k);
+        else if (k->var == -31) run_me_other_pointer(k);
+        else run_me_null_instance(k);
+        break;
+    case CAT_ME_CROSS:
+        if (k->var == -40) run_me_on_cs(k);
+        else run_me_cross_state(k);
+        break;
+    case CAT_ME_RANDOM: run_me_random(k); break;
+    default: run_me_euler(k); break;
+    }
+}
+
+/* ------------------------------------------------------------------------------------------ */
 /* The parent: cases, children, classification, summary                                        */
 
 typedef struct {
@@ -2427,7 +3953,8 @@ static void child_main(const Case *k) {
         if (k->a == -100) produce_reference_state();
         else run_bitflip(k);
         break;
-    default: run_random(k); break;
+    case CAT_RANDOM: run_random(k); break;
+    default: me_child(k); break;
     }
 }
 
@@ -2554,6 +4081,7 @@ static void launch(const Case *k) {
     s->aux = 0;
     s->aux_valid = 0;
     s->calls = 0;
+    s->logs = 0;
     s->trace_len = 0;
     s->truncated = 0;
     s->what[0] = s->lastlog[0] = s->pending[0] = s->trace[0] = 0;
@@ -2841,6 +4369,183 @@ static void print_summary_line(const char *label, const Stats *s) {
     printf(")");
 }
 
+/* --- the Model Exchange case lists --- */
+static void gen_me_states(void) {
+    for (int f = 0; f < N_MF; f++) {
+        int v = mf_var(f);
+        if (v == -1) continue;
+        for (int S = 0; S < N_MS; S++) {
+            Case *k = new_case(CAT_ME_STATES);
+            k->a = f, k->b = S, k->var = v >= 0 ? v : -1;
+            if (v >= 0) snprintf(k->name, sizeof k->name, "%s [%s] in %s", mf_names[f], vars[v].name, ms_names[S]);
+            else snprintf(k->name, sizeof k->name, "%s in %s", mf_names[f], ms_names[S]);
+        }
+    }
+}
+
+static void gen_me_values(void) {
+    {
+        for (int i = 0; i < me_nx; i++)
+            for (int j = 0; j < N_ME_STATE_VALUES; j++) {
+                Case *k = new_case(CAT_ME_VALUES);
+                k->var = -20, k->a = i, k->b = j;
+                char lab[64];
+                shortest(lab, sizeof lab, me_state_values[j]);
+                int vi = find_vr(T_REAL, me_xvr[i]);
+                snprintf(k->name, sizeof k->name, "fmi2SetContinuousStates %s=%s", vi >= 0 ? vars[vi].name : "?", lab);
+            }
+        for (int i = 0; i < N_ME_TIMES; i++)
+            for (int S = MS_EVENT; S <= MS_CT; S++) {
+                Case *k = new_case(CAT_ME_VALUES);
+                k->var = -21, k->a = i, k->b = S;
+                snprintf(k->name, sizeof k->name, "fmi2SetTime(%s) in %s", me_time_names[i], ms_names[S]);
+            }
+    }
+}
+
+static void gen_me_pointers(void) {
+    for (int pa = 0; pa < N_PA; pa++)
+        for (int pl = 0; pl < N_PL; pl++)
+            for (int S = MS_EVENT; S <= MS_CT; S++) {
+                if (!pl_applies(pa, pl) || (pa == PA_SETX && S != MS_CT)) continue;
+                Case *k = new_case(CAT_ME_POINTERS);
+                k->var = -30, k->a = pa, k->b = pl, k->c = S;
+                snprintf(k->name, sizeof k->name, "%s %s in %s", pa_names[pa], pl_names[pl], ms_names[S]);
+            }
+    for (int po = 0; po < N_PO; po++)
+        for (int S = MS_EVENT; S <= MS_CT; S++) {
+            if (!po_applies(po)) continue;
+            if (po == PO_NDS_NULL && S != MS_EVENT) continue;
+            if (po >= PO_CIS_NULL_ENTER && po <= PO_CIS_NULL_BOTH && S != MS_CT) continue;
+            Case *k = new_case(CAT_ME_POINTERS);
+            k->var = -31, k->a = po, k->c = S;
+            snprintf(k->name, sizeof k->name, "%s in %s", po_names[po], ms_names[S]);
+        }
+    for (int f = 0; f < N_ME_FUNCS; f++) {
+        Case *k = new_case(CAT_ME_POINTERS);
+        k->var = -32, k->a = f;
+        snprintf(k->name, sizeof k->name, "%s with a NULL instance", me_func_names[f]);
+    }
+}
+
+static void gen_me_cross(void) {
+    for (int f = 0; f < N_ME_FUNCS; f++)
+        for (int b = 0; b < 2; b++) {
+            Case *k = new_case(CAT_ME_CROSS);
+            k->var = -40, k->a = f, k->b = b;
+            snprintf(k->name, sizeof k->name, "%s on a Co-Simulation instance in %s", me_func_names[f],
+                     b ? "stepMode" : "initializationMode");
+        }
+    if (cap_getset && cap_serialize && me_cap_getset && me_cap_serialize)
+        for (int xs = 0; xs < N_XS; xs++) {
+            Case *k = new_case(CAT_ME_CROSS);
+            k->var = -41, k->a = xs;
+            snprintf(k->name, sizeof k->name, "%s", xs_names[xs]);
+        }
+}
+
+static void gen_me_random(void) {
+    int n = opt_have_replay ? 1 : opt_me_sequences;
+    if (opt_full && n < 5000) n = 5000;
+    if (opt_have_replay) n = 1;
+    for (int i = 0; i < n; i++) {
+        Case *k = new_case(CAT_ME_RANDOM);
+        k->seed = opt_have_replay ? opt_replay : mix(opt_seed, 0x3e5eedULL + (uint64_t)i);
+        snprintf(k->name, sizeof k->name, "sequence %d (--category me-random --replay 0x%016llx)", i,
+                 (unsigned long long)k->seed);
+    }
+}
+
+static void gen_me_euler(void) {
+    for (int a = 0; a < N_ME_EULER_H; a++)
+        for (int b = 0; b < N_ME_DRIVES; b++) {
+            Case *k = new_case(CAT_ME_EULER);
+            k->a = a, k->b = b;
+            snprintf(k->name, sizeof k->name, "explicit Euler, h = %g s, %s", me_euler_h[a], me_drive_names[b]);
+        }
+}
+
+/* --- one ordinary Model Exchange lifecycle (no forking, for valgrind memcheck) --- */
+static int run_lifecycle_me(void) {
+    Slot *s = calloc(1, sizeof *s);
+    if (!s) return 2;
+    cur = s;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_alarm;
+    sigaction(SIGALRM, &sa, NULL);
+    if (!opt_watchdog_set) opt_watchdog = 120;
+    fmi2EventInfo e;
+    fmi2Component c = me_inst();
+    must(W_SetupExperiment(c, 0, 0, 0, 0, 0), "the lifecycle");
+    must(W_EnterInitializationMode(c), "the lifecycle");
+    for (int i = 0; i < nvars; i++) {
+        Var *v = &vars[i];
+        if (v->causality != C_PARAMETER || !settable(v) || !v->has_start) continue;
+        fmi2ValueReference vr = v->vr;
+        fmi2Integer iv = (fmi2Integer)v->start;
+        if (cls_of(v) == T_REAL) must(W_SetReal(c, &vr, 1, &v->start), "setting a parameter to its start value");
+        else if (cls_of(v) == T_INTEGER) must(W_SetInteger(c, &vr, 1, &iv), "setting a parameter to its start value");
+        else if (cls_of(v) == T_BOOLEAN) must(W_SetBoolean(c, &vr, 1, &iv), "setting a parameter to its start value");
+    }
+    set_base(c);
+    set_me_base(c);
+    fmi2Status st = W_ExitInitializationMode(c);
+    must(st, "the lifecycle");
+    check_outputs(c, "fmi2ExitInitializationMode", st);
+    must(me_event_iteration(c, &e), "the lifecycle");
+    must(W_EnterContinuousTimeMode(c), "the lifecycle");
+    must(W_GetNominalsOfContinuousStates(c, me_nom, (size_t)me_nx), "the lifecycle");
+    double t = 0;
+    for (int i = 0; i < 20; i++) {
+        fmi2Boolean enter = 0;
+        must(me_step(c, &t, 1e-6, &enter), "Euler steps of 1e-6 s");
+        if (md_nz) must(W_GetEventIndicators(c, me_z, (size_t)md_nz), "the lifecycle");
+        if (i % 5 == 4 || enter) {
+            must(W_EnterEventMode(c), "the lifecycle");
+            must(me_event_iteration(c, &e), "the lifecycle");
+            st = W_EnterContinuousTimeMode(c);
+            must(st, "the lifecycle");
+            check_outputs(c, "fmi2EnterContinuousTimeMode", st);
+        }
+    }
+    if (me_cap_dirder && me_nx) {
+        fmi2ValueReference *u = calloc((size_t)me_nx, sizeof *u), *kn = calloc((size_t)me_nx, sizeof *kn);
+        if (!u || !kn) return 2;
+        for (int i = 0; i < me_nx; i++) u[i] = me_dvr[i], kn[i] = me_xvr[i], me_seed[i] = 1;
+        must(W_GetDirectionalDerivative(c, u, (size_t)me_nx, kn, (size_t)me_nx, me_seed, me_out), "the lifecycle");
+        free(u);
+        free(kn);
+    }
+    if (me_cap_getset) {
+        fmi2FMUstate a = NULL, b = NULL;
+        must(W_GetFMUstate(c, &a), "the lifecycle");
+        if (me_cap_serialize) {
+            size_t n = 0;
+            must(W_SerializedFMUstateSize(c, a, &n), "the lifecycle");
+            char *buf = malloc(n ? n : 1);
+            must(W_SerializeFMUstate(c, a, buf, n), "the lifecycle");
+            blob_label = "the state just serialized";
+            must(W_DeSerializeFMUstate(c, buf, n, &b), "the lifecycle");
+            free(buf);
+            must(W_SetFMUstate(c, b), "the lifecycle");
+            must(me_step(c, &t, 1e-6, NULL), "an Euler step after restoring the deserialized state");
+            must(W_FreeFMUstate(c, &b), "the lifecycle");
+        }
+        must(W_SetFMUstate(c, a), "the lifecycle");
+        must(W_FreeFMUstate(c, &a), "the lifecycle");
+    }
+    must(W_EnterEventMode(c), "the lifecycle");
+    must(me_event_iteration(c, &e), "the lifecycle");
+    must(W_Terminate(c), "the lifecycle");
+    must(W_Reset(c), "the lifecycle");
+    W_FreeInstance(c);
+    printf("lifecycle-me %s: %llu FMI calls, 0 failures\n", model_label, s->calls);
+    free(s);
+    cur = NULL;
+    return 0;
+}
+
 /* ------------------------------------------------------------------------------------------ */
 /* Lifecycle (no forking, for valgrind memcheck)                                               */
 
@@ -2922,7 +4627,8 @@ static void usage(const char *argv0) {
     fprintf(stderr,
             "usage: %s DIR [--cases N] [--full] [--category NAME] [--seed S] [--only VARNAME]\n"
             "       [--sequences N] [--replay SEED] [--flips N] [--watchdog S] [--timeout S] [--jobs N]\n"
-            "       [--list] [--verbose] [--trace] [--lifecycle]\n",
+            "       [--list] [--verbose] [--trace] [--lifecycle] [--lifecycle-me] [--me-base NAME=VALUE]\n"
+            "       [--me-sequences N] [--me-euler-steps N]\n",
             argv0);
     exit(2);
 }
@@ -2943,6 +4649,7 @@ static char *file_uri(const char *path) {
 }
 
 int main(int argc, char **argv) {
+    int me_euler_steps_set = 0;
     for (int a = 1; a < argc; a++) {
         const char *o = argv[a];
         const char *arg = a + 1 < argc ? argv[a + 1] : NULL;
@@ -2955,6 +4662,15 @@ int main(int argc, char **argv) {
         else if (OPT("--base")) {
             if (n_base < MAX_BASE) base_arg[n_base++] = arg;
         }
+        else if (OPT("--me-base")) {
+            if (n_me_base < MAX_BASE) me_base_arg[n_me_base++] = arg;
+        }
+        else if (OPT("--me-euler-base")) {
+            if (n_me_euler_base < MAX_BASE) me_euler_base_arg[n_me_euler_base++] = arg;
+        }
+        else if (OPT("--me-sequences")) opt_me_sequences = atoi(arg);
+        else if (OPT("--me-euler-steps")) opt_me_euler_steps = atoi(arg), me_euler_steps_set = 1;
+        else if (strcmp(o, "--lifecycle-me") == 0) opt_lifecycle_me = 1;
         else if (OPT("--sequences")) opt_sequences = atoi(arg);
         else if (OPT("--replay")) opt_replay = strtoull(arg, NULL, 0), opt_have_replay = 1;
         else if (OPT("--flips")) opt_flips = atoi(arg);
@@ -2970,6 +4686,7 @@ int main(int argc, char **argv) {
 #undef OPT
     }
     if (!fmu_dir) usage(argv[0]);
+    if (opt_full && !me_euler_steps_set) opt_me_euler_steps = 100000;
     if (opt_jobs < 1) opt_jobs = 1;
     if (opt_jobs > 64) opt_jobs = 64;
     if (opt_timeout < 1) opt_timeout = 1;
@@ -3036,13 +4753,27 @@ int main(int argc, char **argv) {
         return 2;                                                                  \
     }
     FMI_FUNCS(LOOKUP)
+    if (has_me && me_id && strcmp(me_id, md_id) != 0) {
+        fprintf(stderr, "campaign: the ModelExchange modelIdentifier %s differs from the CoSimulation one %s: "
+                        "the me-* categories are not run\n", me_id, md_id);
+        has_me = 0;
+    }
+    if (has_me) {
+        ME_FUNCS(LOOKUP)
+    }
+    me_alloc();
     rbuf = calloc((size_t)ncls[T_REAL] + 1, sizeof *rbuf);
     ibuf = calloc((size_t)ncls[T_INTEGER] + 1, sizeof *ibuf);
     bbuf = calloc((size_t)ncls[T_BOOLEAN] + 1, sizeof *bbuf);
     clock_gettime(CLOCK_MONOTONIC, &t_start);
 
-    if (opt_lifecycle) {
-        int r = run_lifecycle();
+    if (opt_lifecycle || opt_lifecycle_me) {
+        if (opt_lifecycle_me && !has_me) {
+            fprintf(stderr, "campaign: --lifecycle-me: the FMU declares no <ModelExchange>\n");
+            return 2;
+        }
+        int r = opt_lifecycle_me ? run_lifecycle_me() : run_lifecycle();
+        me_free();
         free(rbuf);
         free(ibuf);
         free(bbuf);
@@ -3086,6 +4817,14 @@ int main(int argc, char **argv) {
     if (want(CAT_STATES)) gen_states();
     if (want(CAT_BITFLIPS)) gen_bitflips();
     if (want(CAT_RANDOM)) gen_random();
+    if (has_me) {
+        if (want(CAT_ME_STATES)) gen_me_states();
+        if (want(CAT_ME_VALUES)) gen_me_values();
+        if (want(CAT_ME_POINTERS)) gen_me_pointers();
+        if (want(CAT_ME_CROSS)) gen_me_cross();
+        if (want(CAT_ME_RANDOM)) gen_me_random();
+        if (want(CAT_ME_EULER)) gen_me_euler();
+    }
     run_cases(cases, ncases);
 
     Stats total;
@@ -3101,6 +4840,7 @@ int main(int argc, char **argv) {
                    s->selected < s->total ? " (subsampled; --full runs all)" : "");
         if (c == CAT_BITFLIPS && s->aux_n)
             printf("; %ld of %ld corrupted states refused by fmi2DeSerializeFMUstate", s->aux, s->aux_n);
+        if (c == CAT_ME_EULER && s->aux_n) printf("; %ld events in %ld Euler runs", s->aux, s->aux_n);
         printf("\n");
         total.cases += s->cases;
         total.calls += s->calls;
@@ -3117,6 +4857,7 @@ int main(int argc, char **argv) {
     free(ibuf);
     free(bbuf);
     free(resource_uri);
+    me_free();
     munmap(slots, sizeof(Slot) * (size_t)opt_jobs);
     munmap(blob_shm, BLOB_MAX);
     dlclose(h);

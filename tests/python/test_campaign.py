@@ -7,6 +7,13 @@ flips of a serialized state, random call sequences), each in a forked child unde
   output returned with fmi2OK or refused outputs after fmi2OK, and fmi2Error wherever the
   standard requires it (run with `pytest -s` to see the counts per category);
 - test_campaign_lifecycle_is_memcheck_clean[<Model>]: the --lifecycle mode under valgrind;
+- the Model Exchange categories (me-states, me-values, me-pointers, me-cross, me-random, me-euler)
+  run in test_campaign_finds_nothing for every FMU that declares <ModelExchange> (nx from its
+  <Derivatives>, ni from numberOfEventIndicators): every function in every ME state, hostile
+  states and times, NULL and huge/wrong array lengths, each interface's functions and FMU
+  states in the other's instance, random ME sequences, and an explicit-Euler master running
+  through the contact events; test_campaign_me_lifecycle_is_memcheck_clean: --lifecycle-me
+  under valgrind; test_campaign_detects_model_exchange_defects: the ME oracle on a fake FMU;
 - test_campaign_detects_*: the oracle itself, on a fake FMU built here with planted defects
   (a hang, a non-finite output, a crash, an fmi2Fatal, a hang the watchdog cannot stop).
 """
@@ -19,6 +26,7 @@ import time
 
 import pytest
 from conftest import extracted as cached_extraction
+from conftest import model_description
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMUS = sorted((ROOT / "dist").glob("*.fmu"))
@@ -33,6 +41,21 @@ SOURCE = ROOT / "tests" / "c" / "campaign.c"
 CAMPAIGN_ARGS = ["--cases", "4000", "--flips", "300", "--sequences", "300", "--watchdog", "10",
                  "--timeout", "120"]
 JOBS = str(max(1, min(os.cpu_count() or 1, 4)))
+
+# Model Exchange, on top of that (the me-* categories): 200 random ME sequences, 18 explicit
+# Euler runs of up to 10,000 steps. Measured on 2 busy cores (--jobs 2): about 2 s per FMU, the
+# Drivetrain 3 s.
+ME_ARGS = ["--me-sequences", "200", "--me-euler-steps", "10000"]
+# The configuration the ME cases run from where the default is not an ODE with events: the
+# Drivetrain's default shafts are wave shafts (refused in ME), so every shaft[k] is massless.
+# Its default stages have no backlash (two-flank contact, no contact events): the Euler runs
+# give every stage 0.2 mm, so the explicit Euler master runs through contact events.
+ME_BASE = {"Drivetrain": [a for k in range(1, 10) for a in ("--me-base", f"shaft[{k}].shaftModel=1")]
+           + [a for k in range(1, 9) for a in ("--me-euler-base", f"stage[{k}].backlash=2e-4")]}
+
+
+def me_capable(fmu):
+    return model_description(fmu).modelExchange is not None
 
 
 @pytest.fixture(scope="module")
@@ -72,11 +95,22 @@ def failures_digest(out, limit=60):
     return f"{len(fails)} failures:\n{head}{more}"
 
 
+def category_line(out, model, cat):
+    """(cases, calls, failures, rest of the line) of one category's summary line, or None."""
+    m = re.search(rf"^campaign {model} {cat}: (\d+) cases, (\d+) FMI calls, (\d+) failures \((.*)$",
+                  out, re.M)
+    return (int(m.group(1)), int(m.group(2)), int(m.group(3)), m.group(4)) if m else None
+
+
+ME_CATEGORIES = ["me-states", "me-values", "me-pointers", "me-cross", "me-random", "me-euler"]
+
+
 @pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
 def test_campaign_finds_nothing(campaign, extracted, fmu):
     d = extracted(fmu)
+    me_args = ME_ARGS + ME_BASE.get(fmu.stem, []) if me_capable(fmu) else []
     t0 = time.monotonic()
-    r = subprocess.run([str(campaign), str(d), *CAMPAIGN_ARGS, "--jobs", JOBS],
+    r = subprocess.run([str(campaign), str(d), *CAMPAIGN_ARGS, *me_args, "--jobs", JOBS],
                        capture_output=True, text=True, timeout=1800)
     wall = time.monotonic() - t0
     print(f"\n{summary(r.stdout)}\nwall time {wall:.1f} s")
@@ -84,7 +118,19 @@ def test_campaign_finds_nothing(campaign, extracted, fmu):
     assert cases > 100 and calls > cases
     assert failures == 0 and r.returncode == 0, (
         f"{failures_digest(r.stdout)}\n\n{summary(r.stdout)}\n(the full report: "
-        f"{campaign} {d} {' '.join(CAMPAIGN_ARGS)})")
+        f"{campaign} {d} {' '.join(CAMPAIGN_ARGS + me_args)})")
+    if me_capable(fmu):
+        md = model_description(fmu)
+        nx = len(md.derivatives)
+        for cat in ME_CATEGORIES:
+            line = category_line(r.stdout, md.modelName, cat)
+            assert line and line[0] > 0 and line[1] > line[0], f"no {cat} cases ran:\n{summary(r.stdout)}"
+        # Every state slot at each of the 7 hostile values, 14 times in 2 states.
+        assert category_line(r.stdout, md.modelName, "me-values")[0] == 7 * nx + 2 * 14
+        if md.numberOfEventIndicators:
+            # The explicit Euler master ran through events (contacts, stiffness segments).
+            m = re.search(r"^campaign \S+ me-euler: .*; (\d+) events in (\d+) Euler runs", r.stdout, re.M)
+            assert m and int(m.group(1)) > 0, summary(r.stdout)
 
 
 def couplings(fmu):
@@ -133,6 +179,25 @@ def test_campaign_lifecycle_is_memcheck_clean(campaign, extracted, fmu):
     )
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert re.search(r"^lifecycle \S+: \d+ FMI calls, 0 failures$", r.stdout, re.M), r.stdout
+    assert "ERROR SUMMARY: 0 errors" in r.stderr, r.stderr[-2000:]
+
+
+@pytest.mark.parametrize("fmu", [f for f in FMUS if me_capable(f)], ids=lambda p: p.stem)
+def test_campaign_me_lifecycle_is_memcheck_clean(campaign, extracted, fmu):
+    """One ordinary Model Exchange lifecycle (--lifecycle-me: every parameter at its start
+    value, the event iteration, 20 explicit Euler steps with event mode every 5, directional
+    derivatives of every derivative along every state, FMU state get/serialize/deserialize/set,
+    terminate, reset) under valgrind memcheck: no error, no definite leak."""
+    assert shutil.which("valgrind"), "valgrind is installed by scripts/setup"
+    d = extracted(fmu)
+    base = [a for a in ME_BASE.get(fmu.stem, []) if a != "--me-euler-base" and "backlash" not in a]
+    r = subprocess.run(
+        ["valgrind", "--tool=memcheck", "--error-exitcode=99", "--leak-check=full",
+         "--errors-for-leak-kinds=definite", str(campaign), str(d), "--lifecycle-me", *base],
+        capture_output=True, text=True, timeout=900,
+    )
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert re.search(r"^lifecycle-me \S+: \d+ FMI calls, 0 failures$", r.stdout, re.M), r.stdout
     assert "ERROR SUMMARY: 0 errors" in r.stderr, r.stderr[-2000:]
 
 
@@ -402,3 +467,248 @@ def test_campaign_subsamples_deterministically_and_keeps_the_dangerous_values(ca
     for name in ["p.hang", "p.tiny", "u"]:
         for v in ["1e+300", "1.7976931348623157e+308", "5e-324", "NaN"]:
             assert f"{name}={v}" in a, (name, v, a)
+
+
+# ----------------------------------------------------------------------------------------------
+# The Model Exchange oracle, on a fake ME FMU (one state x' = -p x, one event indicator x - 0.5)
+# with planted defects; otherwise it keeps the ME state machine and logs every refusal.
+
+FAKE_ME_C = r"""
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+typedef void *fmi2Component;
+typedef unsigned int fmi2ValueReference;
+typedef double fmi2Real;
+typedef int fmi2Boolean;
+typedef const char *fmi2String;
+typedef int fmi2Status;
+enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal };
+typedef struct {
+    void (*logger)(void *, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+    void *a, *f, *s, *env;
+} Callbacks;
+typedef struct {
+    fmi2Boolean needed, term, nominals, values, defined;
+    fmi2Real next;
+} EventInfo;
+#define EXPORT __attribute__((visibility("default")))
+enum { INST, INIT, EVENT, CT, TERM, ERR };
+typedef struct { const Callbacks *cb; int st; double p, x, t; } I;
+
+static fmi2Status err(I *i, const char *msg) {
+    if (i->cb->logger) i->cb->logger(i->cb->env, "fake", fmi2Error, "logStatusError", "%s", msg);
+    i->st = ERR;
+    return fmi2Error;
+}
+/* The state is one of the mask's (bit per state), else fmi2Error with a message. */
+#define REQ(mask, what) do { if (!i) return fmi2Error; if (!((mask) >> i->st & 1)) return err(i, what " in the wrong state"); } while (0)
+#define ALL 63
+#define RUN ((1 << EVENT) | (1 << CT))
+#define READ (ALL & ~(1 << INST))
+
+EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
+EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
+EXPORT fmi2Component fmi2Instantiate(fmi2String name, int type, fmi2String guid, fmi2String res,
+                                     const Callbacks *cb, fmi2Boolean vis, fmi2Boolean log) {
+    (void)res; (void)vis; (void)log; (void)type;
+    if (!name || !*name || !guid || strcmp(guid, "{fake-me-0001}") || !cb) return NULL;
+    I *i = calloc(1, sizeof *i);
+    i->cb = cb, i->p = 1, i->x = 1;
+    return i;
+}
+EXPORT void fmi2FreeInstance(fmi2Component c) { free(c); }
+EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const fmi2String *k) {
+    (void)on; (void)k; (void)n; return c ? fmi2OK : fmi2Error; }
+EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean a, fmi2Real b, fmi2Real t0, fmi2Boolean d, fmi2Real e) {
+    I *i = c; (void)a; (void)b; (void)d; (void)e;
+    REQ(1 << INST, "fmi2SetupExperiment");
+    if (!isfinite(t0)) return err(i, "startTime not finite");
+    i->t = t0;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { I *i = c; REQ(1 << INST, "enter"); i->st = INIT; return fmi2OK; }
+EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) { I *i = c; REQ(1 << INIT, "exit"); i->st = EVENT; return fmi2OK; }
+EXPORT fmi2Status fmi2Terminate(fmi2Component c) { I *i = c; REQ(RUN, "fmi2Terminate"); i->st = TERM; return fmi2OK; }
+EXPORT fmi2Status fmi2Reset(fmi2Component c) { I *i = c; if (!i) return fmi2Error; i->st = INST, i->p = 1, i->x = 1, i->t = 0; return fmi2OK; }
+EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference *vr, size_t n, fmi2Real *v) {
+    I *i = c;
+    REQ(READ, "fmi2GetReal");
+    if (n && (!vr || !v)) return err(i, "NULL array");
+    for (size_t k = 0; k < n; k++) {
+        if (vr[k] > 2) return err(i, "bad value reference");
+        v[k] = vr[k] == 0 ? i->p : vr[k] == 1 ? i->x : -i->p * i->x;
+    }
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference *vr, size_t n, const fmi2Real *v) {
+    I *i = c;
+    REQ((1 << INST) | (1 << INIT), "fmi2SetReal");
+    if (n && (!vr || !v)) return err(i, "NULL array");
+    for (size_t k = 0; k < n; k++) {
+        if (vr[k] > 1 || !isfinite(v[k])) return err(i, "bad value reference or value");
+        if (vr[k] == 0) i->p = v[k]; else i->x = v[k];
+    }
+    return fmi2OK;
+}
+#define NOPE(name, ...) EXPORT fmi2Status name(fmi2Component c, __VA_ARGS__) { I *i = c; if (!i) return fmi2Error; return err(i, #name " is not supported"); }
+#define NOPE0(name) EXPORT fmi2Status name(fmi2Component c) { I *i = c; if (!i) return fmi2Error; return err(i, #name " is not supported"); }
+NOPE(fmi2GetInteger, const fmi2ValueReference *a, size_t b, int *d)
+NOPE(fmi2GetBoolean, const fmi2ValueReference *a, size_t b, int *d)
+NOPE(fmi2GetString, const fmi2ValueReference *a, size_t b, fmi2String *d)
+NOPE(fmi2SetInteger, const fmi2ValueReference *a, size_t b, const int *d)
+NOPE(fmi2SetBoolean, const fmi2ValueReference *a, size_t b, const int *d)
+NOPE(fmi2SetString, const fmi2ValueReference *a, size_t b, const fmi2String *d)
+NOPE(fmi2GetFMUstate, void **s)
+NOPE(fmi2SetFMUstate, void *s)
+NOPE(fmi2FreeFMUstate, void **s)
+NOPE(fmi2SerializedFMUstateSize, void *s, size_t *n)
+NOPE(fmi2SerializeFMUstate, void *s, char *b, size_t n)
+NOPE(fmi2DeSerializeFMUstate, const char *b, size_t n, void **s)
+NOPE(fmi2GetDirectionalDerivative, const fmi2ValueReference *a, size_t b, const fmi2ValueReference *d,
+     size_t e, const fmi2Real *f, fmi2Real *g)
+NOPE(fmi2SetRealInputDerivatives, const fmi2ValueReference *a, size_t b, const int *d, const fmi2Real *e)
+NOPE(fmi2GetRealOutputDerivatives, const fmi2ValueReference *a, size_t b, const int *d, fmi2Real *e)
+NOPE(fmi2DoStep, fmi2Real t, fmi2Real h, fmi2Boolean no)
+NOPE0(fmi2CancelStep)
+NOPE(fmi2GetStatus, int k, int *v)
+NOPE(fmi2GetRealStatus, int k, fmi2Real *v)
+NOPE(fmi2GetIntegerStatus, int k, int *v)
+NOPE(fmi2GetBooleanStatus, int k, int *v)
+NOPE(fmi2GetStringStatus, int k, fmi2String *v)
+
+EXPORT fmi2Status fmi2EnterEventMode(fmi2Component c) { I *i = c; REQ(RUN, "fmi2EnterEventMode"); i->st = EVENT; return fmi2OK; }
+EXPORT fmi2Status fmi2NewDiscreteStates(fmi2Component c, EventInfo *e) {
+    I *i = c;
+    REQ(1 << EVENT, "fmi2NewDiscreteStates");
+    memset(e, 0, sizeof *e);                               /* planted: NULL eventInfo crashes */
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
+    I *i = c;
+    REQ((1 << EVENT) | (1 << INST), "fmi2EnterContinuousTimeMode"); /* planted: from instantiated */
+    i->st = CT;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean no, fmi2Boolean *a, fmi2Boolean *b) {
+    I *i = c; (void)no;
+    REQ(1 << CT, "fmi2CompletedIntegratorStep");
+    if (!a || !b) return err(i, "NULL flags");
+    *a = *b = 0;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2SetTime(fmi2Component c, fmi2Real t) {
+    I *i = c;
+    REQ(RUN, "fmi2SetTime");
+    if (isnan(t)) sleep(30);                               /* planted: a hang */
+    if (!isfinite(t)) return err(i, "time not finite");
+    i->t = t;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real *x, size_t n) {
+    I *i = c;
+    REQ(1 << CT, "fmi2SetContinuousStates");
+    if (n != 1 || !x) return err(i, "nx must be 1");
+    if (!isfinite(x[0])) return err(i, "state not finite");
+    i->x = x[0];
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real *dx, size_t n) {
+    I *i = c;
+    REQ(READ, "fmi2GetDerivatives");
+    if (n != 1 || !dx) return err(i, "nx must be 1");
+    dx[0] = i->x == 1e300 ? NAN : -i->p * i->x;            /* planted: NaN with fmi2OK */
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real *z, size_t n) {
+    I *i = c;
+    REQ(READ, "fmi2GetEventIndicators");
+    if (n == 2) { i->st = ERR; return fmi2Error; }          /* planted: refused without a message */
+    if (n != 1 || !z) return err(i, "ni must be 1");
+    z[0] = i->x - 0.5;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real *x, size_t n) {
+    I *i = c;
+    REQ(READ, "fmi2GetContinuousStates");
+    if (n != 1 || !x) return err(i, "nx must be 1");
+    x[0] = i->x;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real *x, size_t n) {
+    I *i = c;
+    REQ(ALL, "fmi2GetNominalsOfContinuousStates");
+    if (n != 1 || !x) return err(i, "nx must be 1");
+    x[0] = 1;
+    return fmi2OK;
+}
+"""
+
+FAKE_ME_XML = """<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FakeME" guid="{fake-me-0001}" numberOfEventIndicators="1">
+  <ModelExchange modelIdentifier="FakeME" canGetAndSetFMUstate="false" canSerializeFMUstate="false"
+                 providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="FakeME"/>
+  <ModelVariables>
+    <ScalarVariable name="p" valueReference="0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="1" causality="local" variability="continuous" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="2" causality="local" variability="continuous">
+      <Real derivative="2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Derivatives><Unknown index="3"/></Derivatives></ModelStructure>
+</fmiModelDescription>
+"""
+
+
+@pytest.fixture(scope="module")
+def fake_me_fmu(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fake_me_fmu")
+    (d / "modelDescription.xml").write_text(FAKE_ME_XML)
+    (d / "resources").mkdir()
+    lib = d / "binaries" / "linux64"
+    lib.mkdir(parents=True)
+    src = d / "fake_me.c"
+    src.write_text(FAKE_ME_C)
+    subprocess.run(["gcc", "-O1", "-Wall", "-Werror", "-Wno-unused-parameter", "-shared", "-fPIC",
+                    "-fvisibility=hidden", "-o", str(lib / "FakeME.so"), str(src)], check=True)
+    return d
+
+
+def test_campaign_detects_model_exchange_defects(campaign, fake_me_fmu):
+    """The planted defects of the fake ME FMU, each found exactly once per state it shows in,
+    and nothing else: a NaN derivative returned with fmi2OK at the state 1e300, a hang in
+    fmi2SetTime(NaN), a crash in fmi2NewDiscreteStates(NULL), fmi2EnterContinuousTimeMode
+    accepted in instantiated, and fmi2GetEventIndicators refusing ni = 2 without a message."""
+    fails = []
+    for cat in ["me-states", "me-values", "me-pointers"]:
+        r = subprocess.run([str(campaign), str(fake_me_fmu), "--category", cat, "--watchdog", "2",
+                            "--timeout", "4", "--jobs", "2"], capture_output=True, text=True, timeout=300)
+        assert r.returncode == 1, r.stdout[-3000:] + r.stderr[-2000:]
+        fails += [l for l in r.stdout.splitlines() if l.startswith("FAIL ")]
+        if cat == "me-values":
+            nan = fail_block(r.stdout, "FAIL FakeME me-values fmi2SetContinuousStates x=1e+300: fmi2GetDerivatives")
+            assert "fmi2SetContinuousStates(c, [1.0000000000000001e+300], 1) -> fmi2OK" in nan, nan
+    heads = sorted(f.split(":")[0] for f in fails)
+    assert heads == sorted([
+        "FAIL FakeME me-states fmi2EnterContinuousTimeMode in instantiated",
+        "FAIL FakeME me-values fmi2SetContinuousStates x=1e+300",
+        "FAIL FakeME me-values fmi2SetTime(NaN) in eventMode",
+        "FAIL FakeME me-values fmi2SetTime(NaN) in continuousTimeMode",
+        "FAIL FakeME me-pointers fmi2NewDiscreteStates with NULL eventInfo in eventMode",
+        "FAIL FakeME me-pointers fmi2GetEventIndicators n one more than the model's, the array of the model's size in eventMode",
+        "FAIL FakeME me-pointers fmi2GetEventIndicators n one more than the model's, the array of the model's size in continuousTimeMode",
+    ]), "\n".join(fails)
+    text = "\n".join(fails)
+    assert "returned fmi2OK, expected fmi2Error" in text
+    assert "returned fmi2OK with the derivative[0] (x) = nan" in text
+    assert "HANG: fmi2SetTime(c, nan) did not return within 2 s" in text
+    assert "CRASH: signal 11" in text
+    assert "fmi2GetEventIndicators(c, z, 2) returned fmi2Error without a log message" in text
