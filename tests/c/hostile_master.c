@@ -5,6 +5,13 @@
  *                                          corrupted and forged serialized states
  *   hostile_master LIB GUID cycles N       N x (dlopen, instantiate, step, free, dlclose);
  *                                          prints the resident set size after 10% and at the end
+ *   hostile_master LIB GUID me             Model Exchange: every ME function in a lifecycle
+ *                                          (event iteration, Euler steps, directional
+ *                                          derivatives, FMU states) and abused (NULLs, huge
+ *                                          and wrong nx/ni, wrong states, NaN states and times,
+ *                                          CS functions on it, ME functions on a CS instance,
+ *                                          an ME state restored into a CS instance); needs
+ *                                          --nx N --nz N (the modelDescription's counts)
  *   options (after the mode): --in VR=VALUE (repeatable) the inputs set in the lifecycle,
  *   --out VR a Real output (defaults: inputs 0 = 1 and 1 = -1, output 2, as GearStage),
  *   --real VR=VALUE, --int VR=VALUE, --bool VR=0|1 (repeatable) parameters set in
@@ -128,6 +135,9 @@ static fmi2ValueReference par_vr[32];
 static double par_value[32];
 static size_t n_par = 0;
 static fmi2ValueReference out_vr = 2;
+/* Model Exchange: nx, numberOfEventIndicators, and a derivative and a state value reference. */
+static size_t me_nx = 0, me_nz = 0;
+static fmi2ValueReference me_der_vr = 0, me_state_vr = 0;
 
 static int valid(fmi2Status s) { return s >= fmi2OK && s <= fmi2Fatal; }
 
@@ -213,7 +223,11 @@ static void lifecycle(void) {
 static void abuse(void) {
     /* Instantiate with bad arguments. */
     CHECK(fmi2Instantiate(NULL, 1, guid, NULL, &callbacks, 0, 0) == NULL, "NULL name");
-    CHECK(fmi2Instantiate("x", 0, guid, NULL, &callbacks, 0, 0) == NULL, "model exchange");
+    /* Model Exchange is supported (the me mode): instantiating for it gives an instance. */
+    fmi2Component me = fmi2Instantiate("x", 0, guid, NULL, &callbacks, 0, 0);
+    CHECK(me != NULL, "model exchange");
+    fmi2FreeInstance(me);
+    CHECK(fmi2Instantiate("x", 7, guid, NULL, &callbacks, 0, 0) == NULL, "fmuType 7");
     CHECK(fmi2Instantiate("x", 1, "{nope}", NULL, &callbacks, 0, 0) == NULL, "bad guid");
     CHECK(fmi2Instantiate("x", 1, guid, NULL, NULL, 0, 0) == NULL, "NULL callbacks");
     fmi2FreeInstance(NULL);
@@ -309,6 +323,189 @@ static void abuse(void) {
     fmi2FreeInstance(c);
 }
 
+
+/* ---- Model Exchange (the me mode) ---- */
+typedef struct {
+    fmi2Boolean newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged, nextEventTimeDefined;
+    fmi2Real nextEventTime;
+} fmi2EventInfo;
+
+#define ME_FUNCS(X)                                                                             \
+    X(fmi2Status, fmi2EnterEventMode, (fmi2Component))                                          \
+    X(fmi2Status, fmi2NewDiscreteStates, (fmi2Component, fmi2EventInfo *))                      \
+    X(fmi2Status, fmi2EnterContinuousTimeMode, (fmi2Component))                                 \
+    X(fmi2Status, fmi2CompletedIntegratorStep, (fmi2Component, fmi2Boolean, fmi2Boolean *,      \
+                                                fmi2Boolean *))                                 \
+    X(fmi2Status, fmi2SetTime, (fmi2Component, fmi2Real))                                       \
+    X(fmi2Status, fmi2SetContinuousStates, (fmi2Component, const fmi2Real *, size_t))           \
+    X(fmi2Status, fmi2GetDerivatives, (fmi2Component, fmi2Real *, size_t))                      \
+    X(fmi2Status, fmi2GetEventIndicators, (fmi2Component, fmi2Real *, size_t))                  \
+    X(fmi2Status, fmi2GetContinuousStates, (fmi2Component, fmi2Real *, size_t))                 \
+    X(fmi2Status, fmi2GetNominalsOfContinuousStates, (fmi2Component, fmi2Real *, size_t))
+ME_FUNCS(DECLARE)
+
+static void load_me(void *h) {
+#define LOOKUP_ME(ret, name, args)                                                 \
+    *(void **)(&name) = dlsym(h, #name);                                           \
+    if (!name) {                                                                   \
+        fprintf(stderr, "missing %s\n", #name);                                    \
+        exit(2);                                                                   \
+    }
+    ME_FUNCS(LOOKUP_ME)
+}
+
+static void event_iteration(fmi2Component c) {
+    fmi2EventInfo e;
+    int rounds = 0;
+    do {
+        memset(&e, 0, sizeof e);
+        CHECK(fmi2NewDiscreteStates(c, &e) == fmi2OK, "new discrete states");
+    } while (e.newDiscreteStatesNeeded && ++rounds < 100);
+    CHECK(!e.newDiscreteStatesNeeded, "the event iteration ends");
+}
+
+/* Instantiated for Model Exchange, initialized, in continuous-time mode. */
+static fmi2Component me_start(const char *name) {
+    fmi2Component c = fmi2Instantiate(name, 0, guid, "file:///tmp", &callbacks, 0, !quiet_log);
+    CHECK(c != NULL, "instantiate for Model Exchange");
+    CHECK(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == fmi2OK, "setup");
+    CHECK(fmi2EnterInitializationMode(c) == fmi2OK, "enter init");
+    for (size_t p = 0; p < n_par; p++) {
+        fmi2Integer iv = (fmi2Integer)par_value[p];
+        fmi2Boolean bv = par_value[p] != 0.0;
+        fmi2Status ps = par_kind[p] == 'r'   ? fmi2SetReal(c, &par_vr[p], 1, &par_value[p])
+                        : par_kind[p] == 'i' ? fmi2SetInteger(c, &par_vr[p], 1, &iv)
+                                             : fmi2SetBoolean(c, &par_vr[p], 1, &bv);
+        CHECK(ps == fmi2OK, "set parameter %u", par_vr[p]);
+    }
+    CHECK(fmi2ExitInitializationMode(c) == fmi2OK, "exit init (Model Exchange)");
+    event_iteration(c);
+    CHECK(fmi2EnterContinuousTimeMode(c) == fmi2OK, "enter continuous-time mode");
+    return c;
+}
+
+static void me_euler(fmi2Component c, double *t, int n, fmi2Real *x, fmi2Real *dx, fmi2Real *z) {
+    for (int i = 0; i < n; i++) {
+        fmi2Boolean enter = 0, term = 0;
+        CHECK(fmi2GetContinuousStates(c, x, me_nx) == fmi2OK, "states");
+        CHECK(fmi2GetDerivatives(c, dx, me_nx) == fmi2OK, "derivatives");
+        for (size_t k = 0; k < me_nx; k++) {
+            CHECK(isfinite(dx[k]), "finite derivative %zu", k);
+            x[k] += 1e-6 * dx[k];
+        }
+        *t += 1e-6;
+        CHECK(fmi2SetTime(c, *t) == fmi2OK, "set time");
+        CHECK(fmi2SetContinuousStates(c, x, me_nx) == fmi2OK, "set states");
+        CHECK(fmi2GetEventIndicators(c, z, me_nz) == fmi2OK, "indicators");
+        CHECK(fmi2CompletedIntegratorStep(c, 1, &enter, &term) == fmi2OK && !term, "completed step");
+    }
+}
+
+static void me_mode(void) {
+    size_t n = me_nx > me_nz ? me_nx : me_nz;
+    fmi2Real *x = calloc(n + 1, sizeof *x), *dx = calloc(n + 1, sizeof *dx), *z = calloc(n + 1, sizeof *z);
+    fmi2Real *nom = calloc(n + 1, sizeof *nom);
+    /* The lifecycle. */
+    fmi2Component c = me_start("me");
+    double t = 0;
+    CHECK(fmi2GetNominalsOfContinuousStates(c, nom, me_nx) == fmi2OK, "nominals");
+    me_euler(c, &t, 10, x, dx, z);
+    CHECK(fmi2EnterEventMode(c) == fmi2OK, "enter event mode");
+    event_iteration(c);
+    CHECK(fmi2SetTime(c, t) == fmi2OK, "set time in event mode");
+    CHECK(fmi2EnterContinuousTimeMode(c) == fmi2OK, "continuous-time mode again");
+    fmi2Real seed = 1.0, dd = 0;
+    CHECK(fmi2GetDirectionalDerivative(c, &me_der_vr, 1, &me_state_vr, 1, &seed, &dd) == fmi2OK && isfinite(dd),
+          "directional derivative");
+    fmi2Real y;
+    CHECK(fmi2GetReal(c, &out_vr, 1, &y) == fmi2OK && isfinite(y), "an output");
+    CHECK(fmi2GetReal(c, &me_der_vr, 1, &y) == fmi2OK && isfinite(y), "a derivative variable");
+    fmi2FMUstate s = NULL, s2 = NULL;
+    CHECK(fmi2GetFMUstate(c, &s) == fmi2OK, "get state");
+    fmi2Real *x_saved = calloc(n + 1, sizeof *x_saved);
+    CHECK(fmi2GetContinuousStates(c, x_saved, me_nx) == fmi2OK, "states at the saved state");
+    size_t sz = 0;
+    CHECK(fmi2SerializedFMUstateSize(c, s, &sz) == fmi2OK && sz > 0, "state size");
+    char *blob = malloc(sz);
+    CHECK(fmi2SerializeFMUstate(c, s, blob, sz) == fmi2OK, "serialize");
+    CHECK(fmi2DeSerializeFMUstate(c, blob, sz, &s2) == fmi2OK, "deserialize");
+    me_euler(c, &t, 5, x, dx, z);
+    CHECK(fmi2SetFMUstate(c, s2) == fmi2OK, "restore");
+    CHECK(fmi2GetContinuousStates(c, x, me_nx) == fmi2OK && memcmp(x, x_saved, me_nx * sizeof *x) == 0,
+          "the restored states are the saved ones");
+    free(x_saved);
+    me_euler(c, &t, 2, x, dx, z);
+    CHECK(fmi2FreeFMUstate(c, &s) == fmi2OK && fmi2FreeFMUstate(c, &s2) == fmi2OK, "free states");
+    /* Abuse, all refused with fmi2Error (each error is followed by fmi2Reset and a new run). */
+    size_t huge = (size_t)1 << 40;
+    fmi2Real nan = NAN, inf = INFINITY;
+    CHECK(fmi2SetContinuousStates(c, x, huge) == fmi2Error, "huge nx");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetDerivatives(c, NULL, me_nx) == fmi2Error || me_nx == 0, "NULL derivatives");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetDerivatives(c, dx, SIZE_MAX) == fmi2Error, "SIZE_MAX nx");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetEventIndicators(c, z, me_nz + 1) == fmi2Error, "ni + 1");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetContinuousStates(c, x, me_nx + 1) == fmi2Error, "nx + 1");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetNominalsOfContinuousStates(c, nom, huge) == fmi2Error, "huge nominals");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2CompletedIntegratorStep(c, 1, NULL, NULL) == fmi2Error, "NULL completed-step flags");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2NewDiscreteStates(c, NULL) == fmi2Error, "NULL eventInfo");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2SetTime(c, nan) == fmi2Error, "NaN time");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetContinuousStates(c, x, me_nx) == fmi2OK, "states");
+    if (me_nx) x[0] = inf;
+    CHECK(me_nx == 0 || fmi2SetContinuousStates(c, x, me_nx) == fmi2Error, "an infinite state");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetDirectionalDerivative(c, &me_der_vr, huge, &me_state_vr, 1, &seed, &dd) == fmi2Error,
+          "huge nUnknown");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2GetDirectionalDerivative(c, &me_der_vr, 1, &me_state_vr, 1, &nan, &dd) == fmi2Error, "NaN seed");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2DoStep(c, 0, 1e-4, 1) == fmi2Error, "fmi2DoStep on a Model Exchange instance");
+    CHECK(fmi2Reset(c) == fmi2OK, "reset after an error");
+    CHECK(fmi2EnterEventMode(c) == fmi2Error, "event mode from instantiated");
+    fmi2FreeInstance(c);
+    c = me_start("me-abuse");
+    CHECK(fmi2NewDiscreteStates(c, NULL) == fmi2Error, "new discrete states in continuous-time mode");
+    fmi2FreeInstance(c);
+    /* Model Exchange functions on a Co-Simulation instance; an ME state into it. */
+    fmi2Component cs = start("cs", 0.0);
+    CHECK(fmi2ExitInitializationMode(cs) == fmi2OK, "exit init (Co-Simulation)");
+    CHECK(fmi2GetDerivatives(cs, dx, me_nx) == fmi2Error, "fmi2GetDerivatives on a Co-Simulation instance");
+    CHECK(fmi2Reset(cs) == fmi2OK && fmi2SetupExperiment(cs, 0, 0, 0, 0, 0) == fmi2OK &&
+              fmi2EnterInitializationMode(cs) == fmi2OK && fmi2ExitInitializationMode(cs) == fmi2OK,
+          "Co-Simulation again");
+    fmi2FMUstate s3 = NULL;
+    fmi2Status ds = fmi2DeSerializeFMUstate(cs, blob, sz, &s3);
+    CHECK(ds == fmi2Error || fmi2SetFMUstate(cs, s3) == fmi2Error,
+          "a running Model Exchange state refused by a Co-Simulation instance");
+    if (ds == fmi2OK) fmi2FreeFMUstate(cs, &s3);
+    CHECK(fmi2Reset(cs) == fmi2OK, "reset after the refusal");
+    fmi2FreeInstance(cs);
+    free(blob);
+    c = me_start("me-free");
+    fmi2FreeInstance(c);
+    free(x), free(dx), free(z), free(nom);
+}
+
 static long rss_kb(void) {
     FILE *f = fopen("/proc/self/statm", "r");
     long pages = 0, res = 0;
@@ -340,6 +537,14 @@ int main(int argc, char **argv) {
         } else if (strcmp(argv[a], "--out") == 0 && a + 1 < argc) {
             out_vr = (fmi2ValueReference)strtoul(argv[a + 1], NULL, 10);
             a++;
+        } else if (strcmp(argv[a], "--nx") == 0 && a + 1 < argc) {
+            me_nx = strtoul(argv[++a], NULL, 10);
+        } else if (strcmp(argv[a], "--nz") == 0 && a + 1 < argc) {
+            me_nz = strtoul(argv[++a], NULL, 10);
+        } else if (strcmp(argv[a], "--der") == 0 && a + 1 < argc) {
+            me_der_vr = (fmi2ValueReference)strtoul(argv[++a], NULL, 10);
+        } else if (strcmp(argv[a], "--state") == 0 && a + 1 < argc) {
+            me_state_vr = (fmi2ValueReference)strtoul(argv[++a], NULL, 10);
         }
     }
     quiet_log = getenv("HOSTILE_VERBOSE") == NULL;
@@ -364,6 +569,10 @@ int main(int argc, char **argv) {
         lifecycle();
     else if (strcmp(argv[3], "abuse") == 0)
         abuse();
+    else if (strcmp(argv[3], "me") == 0) {
+        load_me(h);
+        me_mode();
+    }
     else {
         fprintf(stderr, "unknown mode %s\n", argv[3]);
         return 2;

@@ -1,6 +1,7 @@
 """The C hostile master (tests/c/hostile_master.c) against the packaged shared library of every
 FMU: every API function in a lifecycle and an abuse run under valgrind memcheck with zero
-errors, and 1,000 load/instantiate/unload cycles with flat resident memory (issue 6)."""
+errors, and 1,000 load/instantiate/unload cycles with flat resident memory (issue 6); every
+Model Exchange function in a lifecycle and abused (its `me` mode) under valgrind too."""
 import os
 import pathlib
 import shutil
@@ -116,3 +117,39 @@ def test_loading_and_unloading_1000_times_leaks_nothing(master, fmu, tmp_path):
     print(f"RSS after 100 cycles {at10} kB, after 1000 {end} kB")
     # Before the variable tables were static data each cycle leaked ~21 kB (900 cycles: +19 MB).
     assert end - at10 < 256, (at10, end)
+
+
+def me_args(fmu):
+    """--nx/--nz (the <Derivatives> and numberOfEventIndicators of the modelDescription), the
+    first state and its derivative, and the parameters that make the default configuration an
+    ODE (the Drivetrain's wave shafts massless)."""
+    md = read_model_description(str(fmu))
+    der = md.derivatives[0].variable
+    args = ["--nx", str(len(md.derivatives)), "--nz", str(md.numberOfEventIndicators or 0),
+            "--der", str(der.valueReference), "--state", str(der.derivative.valueReference)]
+    for v in md.modelVariables:
+        if v.name.startswith("shaft[") and v.name.endswith("].shaftModel"):
+            args += ["--int", f"{v.valueReference}=1"]
+    return args
+
+
+@pytest.mark.parametrize("fmu", [f for f in FMUS if read_model_description(str(f)).modelExchange],
+                         ids=lambda p: p.stem)
+def test_model_exchange_is_memcheck_clean(master, fmu, tmp_path):
+    """The me mode: an ME lifecycle (event iteration, explicit Euler steps with finite
+    derivatives, event mode, a directional derivative, an FMU state serialized, deserialized
+    and restored to the very same states) and ME abuse (huge, NULL and off-by-one nx/ni, NULL
+    eventInfo and step flags, NaN time, infinite state, huge nUnknown and NaN seeds, wrong
+    states, fmi2DoStep on an ME instance, fmi2GetDerivatives on a CS instance, a running ME
+    state refused by a CS instance), each as its own instance, under valgrind memcheck."""
+    assert shutil.which("valgrind"), "valgrind is installed by scripts/setup"
+    lib, guid = unpacked(fmu, tmp_path)
+    r = subprocess.run(
+        ["valgrind", "--tool=memcheck", "--error-exitcode=99", "--leak-check=full",
+         "--errors-for-leak-kinds=definite", *VALGRIND_DIAGNOSTICS,
+         str(master), str(lib), guid, "me", *io_args(fmu), *me_args(fmu)],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "me: 0 failures" in r.stdout
+    assert "ERROR SUMMARY: 0 errors" in r.stderr, r.stderr[-2000:]
