@@ -3,6 +3,14 @@
 //! (`tests/fuzz/fuzz_targets/fmi_calls.rs`, `cargo fuzz`) and the regression test
 //! (`tests/fuzz_regressions.rs`) share it.
 //!
+//! Each instantiation draws the interface (bit 3 of its flags byte; bit 0 is loggingOn; the
+//! kept inputs of `tests/fuzz/regressions`, all Co-Simulation, have bit 3 clear): a
+//! Model Exchange instance takes the Model Exchange functions where a Co-Simulation one
+//! steps (`fmi2SetTime`, `fmi2SetContinuousStates` near the current states or anywhere, the
+//! event functions, `fmi2GetDerivatives`, `fmi2GetEventIndicators`, the states, nominals and
+//! directional derivatives, with right and wrong lengths); a value returned with `fmi2OK` by
+//! any of them must be finite.
+//!
 //! Each call must return a valid status (0..=4); an `fmi2Fatal` (a caught panic) and a
 //! non-finite value returned by `fmi2GetReal` with `fmi2OK` are findings too, so `run`
 //! panics on them and the fuzzer records the input. Values set are drawn mostly from each
@@ -10,6 +18,7 @@
 //! aborts and hangs are found by the fuzzer itself (sanitizer, crash, `-timeout`).
 #![allow(dead_code)]
 use gearfmu::fmi2::exports::*;
+use gearfmu::fmi2::exports_me::*;
 use gearfmu::fmi2::registry::MODELS;
 use gearfmu::fmi2::types::*;
 use std::ffi::CString;
@@ -145,6 +154,183 @@ struct Slot {
     model: usize,
     time: f64,
     states: Vec<fmi2FMUstate>,
+    /// Instantiated for Model Exchange.
+    me: bool,
+}
+
+/// `(nx, nz)` of each model: the `<Derivatives>` of its modelDescription and its
+/// numberOfEventIndicators.
+fn me_sizes(model: usize) -> (usize, usize) {
+    static SIZES: std::sync::OnceLock<Vec<(usize, usize)>> = std::sync::OnceLock::new();
+    SIZES.get_or_init(|| {
+        MODELS
+            .iter()
+            .map(|m| {
+                let xml = (m.xml)();
+                let nz = xml
+                    .split_once("numberOfEventIndicators=\"")
+                    .and_then(|(_, r)| r.split('"').next()?.parse().ok())
+                    .unwrap_or(0);
+                let nx = xml
+                    .split_once("<Derivatives>")
+                    .and_then(|(_, r)| r.split_once("</Derivatives>"))
+                    .map_or(0, |(d, _)| d.matches("<Unknown").count());
+                (nx, nz)
+            })
+            .collect()
+    })[model]
+}
+
+/// The array lengths a Model Exchange call is given: mostly the model's own, sometimes one
+/// more or less, or 0.
+fn me_len(b: &mut Bytes, n: usize) -> usize {
+    match b.u8() {
+        0..=223 => n,
+        224..=235 => n + 1,
+        236..=247 => n.saturating_sub(1),
+        _ => 0,
+    }
+}
+
+fn check_finite(st: fmi2Status, v: &[f64], what: &str) {
+    assert!(
+        st != fmi2OK || v.iter().all(|x| x.is_finite()),
+        "{what} returned {v:?} with fmi2OK"
+    );
+}
+
+/// The Model Exchange calls of op `op` (8, 9, 13 or 14, the Co-Simulation ones' places).
+fn me_op(op: u8, b: &mut Bytes, s: &mut Slot) {
+    let c = s.c;
+    let (nx, nz) = me_sizes(s.model);
+    let n_vars = (MODELS[s.model].variables)().len() as u32;
+    // SAFETY (every block below): `c` is a live instance; every array passed holds at least
+    // the number of elements passed with it.
+    match op {
+        8 => {
+            let t = match b.u8() % 8 {
+                0 => b.f64(),
+                k => s.time + 10f64.powi(-(k as i32) - 2),
+            };
+            if check(unsafe { fmi2SetTime(c, t) }, &format!("fmi2SetTime({t})")) == fmi2OK {
+                s.time = t;
+            }
+        }
+        9 => {
+            // Near the current states, or anywhere.
+            let mut x = vec![0.0; nx.max(1) + 1];
+            if b.u8() & 1 == 1 {
+                unsafe { fmi2GetContinuousStates(c, x.as_mut_ptr(), nx) };
+            }
+            for v in x.iter_mut() {
+                *v = match b.u8() % 4 {
+                    0 => *v,
+                    1 => *v * (1.0 + 1e-9 * (b.u8() as f64 - 128.0)),
+                    2 => *v + 1e-6 * b.f64(),
+                    _ => b.f64(),
+                };
+            }
+            let n = me_len(b, nx);
+            check(
+                unsafe { fmi2SetContinuousStates(c, x.as_ptr(), n) },
+                &format!("fmi2SetContinuousStates({:?}, {n})", &x[..n.min(x.len())]),
+            );
+        }
+        13 => {
+            let which = b.u8() % 6;
+            let st = match which {
+                0 => unsafe { fmi2Reset(c) },
+                1 => unsafe { fmi2Terminate(c) },
+                2 => unsafe { fmi2EnterEventMode(c) },
+                3 => {
+                    let mut e = fmi2EventInfo {
+                        newDiscreteStatesNeeded: 0,
+                        terminateSimulation: 0,
+                        nominalsOfContinuousStatesChanged: 0,
+                        valuesOfContinuousStatesChanged: 0,
+                        nextEventTimeDefined: 0,
+                        nextEventTime: 0.0,
+                    };
+                    let st = unsafe { fmi2NewDiscreteStates(c, &mut e) };
+                    assert!(
+                        st != fmi2OK || e.nextEventTimeDefined == 0 || e.nextEventTime.is_finite(),
+                        "fmi2NewDiscreteStates: nextEventTime {} with fmi2OK",
+                        e.nextEventTime
+                    );
+                    st
+                }
+                4 => unsafe { fmi2EnterContinuousTimeMode(c) },
+                _ => {
+                    let (mut enter, mut term) = (0, 0);
+                    unsafe { fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut term) }
+                }
+            };
+            if check(st, "Model Exchange event function") == fmi2OK && which == 0 {
+                s.time = 0.0;
+            }
+        }
+        _ => {
+            let which = b.u8() % 5;
+            if which == 4 {
+                // A directional derivative: unknowns and knowns among the states, their
+                // derivatives and any variable; seeds of any value.
+                let pick = |b: &mut Bytes| match b.u8() % 4 {
+                    0 => n_vars + (b.u8() as u32 % nx.max(1) as u32),
+                    1 => n_vars + nx as u32 + (b.u8() as u32 % nx.max(1) as u32),
+                    2 => b.u8() as u32 % n_vars,
+                    _ => b.u32(),
+                };
+                let nu = 1 + b.u8() as usize % 3;
+                let nk = 1 + b.u8() as usize % 3;
+                let u: Vec<u32> = (0..nu).map(|_| pick(b)).collect();
+                let k: Vec<u32> = (0..nk).map(|_| pick(b)).collect();
+                let dv: Vec<f64> = (0..nk).map(|_| b.f64()).collect();
+                let mut out = vec![0.0; nu];
+                let st = unsafe {
+                    fmi2GetDirectionalDerivative(
+                        c,
+                        u.as_ptr(),
+                        nu,
+                        k.as_ptr(),
+                        nk,
+                        dv.as_ptr(),
+                        out.as_mut_ptr(),
+                    )
+                };
+                check(
+                    st,
+                    &format!("fmi2GetDirectionalDerivative({u:?}, {k:?}, {dv:?})"),
+                );
+                check_finite(st, &out, "fmi2GetDirectionalDerivative");
+                return;
+            }
+            let want = if which == 1 { nz } else { nx };
+            let n = me_len(b, want);
+            let mut v = vec![0.0; n.max(1)];
+            let (st, name) = unsafe {
+                match which {
+                    0 => (
+                        fmi2GetDerivatives(c, v.as_mut_ptr(), n),
+                        "fmi2GetDerivatives",
+                    ),
+                    1 => (
+                        fmi2GetEventIndicators(c, v.as_mut_ptr(), n),
+                        "fmi2GetEventIndicators",
+                    ),
+                    2 => (
+                        fmi2GetContinuousStates(c, v.as_mut_ptr(), n),
+                        "fmi2GetContinuousStates",
+                    ),
+                    _ => (
+                        fmi2GetNominalsOfContinuousStates(c, v.as_mut_ptr(), n),
+                        "fmi2GetNominalsOfContinuousStates",
+                    ),
+                }
+            };
+            check(st, name);
+            check_finite(st, &v[..n], name);
+        }
+    }
 }
 
 /// Runs the calls encoded in `data` (on the models [`ONLY_MODEL_ENV`] names, or any).
@@ -174,25 +360,40 @@ pub fn run_on(data: &[u8], only: Option<usize>) {
                 let pick = b.u8() as usize;
                 let model = only.unwrap_or(pick % MODELS.len());
                 let guid = CString::new(MODELS[model].guid).unwrap();
+                // Bit 0: loggingOn; bit 3: Model Exchange.
+                let flags = b.u8();
+                let me = flags & 8 != 0;
+                let kind = if me {
+                    fmi2ModelExchange
+                } else {
+                    fmi2CoSimulation
+                };
                 // SAFETY: valid strings and callbacks that outlive the call.
                 let c = unsafe {
                     fmi2Instantiate(
                         c"fuzz".as_ptr(),
-                        fmi2CoSimulation,
+                        kind,
                         guid.as_ptr(),
                         std::ptr::null(),
                         &callbacks,
                         0,
-                        (b.u8() & 1) as fmi2Boolean,
+                        (flags & 1) as fmi2Boolean,
                     )
                 };
-                assert!(!c.is_null(), "instantiate");
-                slots.push(Slot {
-                    c,
-                    model,
-                    time: 0.0,
-                    states: Vec::new(),
-                });
+                if std::env::var_os("GEARFMU_SCRIPT_TRACE").is_some() {
+                    eprintln!("fmi2Instantiate({}, me = {me})", MODELS[model].name);
+                }
+                // A model without a Model Exchange form refuses that interface.
+                assert!(!c.is_null() || me, "instantiate");
+                if !c.is_null() {
+                    slots.push(Slot {
+                        c,
+                        model,
+                        time: 0.0,
+                        states: Vec::new(),
+                        me,
+                    });
+                }
             }
             continue;
         }
@@ -200,6 +401,10 @@ pub fn run_on(data: &[u8], only: Option<usize>) {
         let n_vars = (MODELS[slots[k].model].variables)().len() as u32;
         let s = &mut slots[k];
         let c = s.c;
+        if s.me && matches!(op, 8 | 9 | 13 | 14) {
+            me_op(op, &mut b, s);
+            continue;
+        }
         // A value reference: mostly valid, sometimes not.
         let vr = |b: &mut Bytes| {
             if b.u8() < 240 {
@@ -317,7 +522,8 @@ pub fn run_on(data: &[u8], only: Option<usize>) {
             }
             11 => {
                 if let Some(&st) = s.states.get(b.u8() as usize % s.states.len().max(1)) {
-                    if check(unsafe { fmi2SetFMUstate(c, st) }, "set state") == fmi2OK {
+                    // (fmi2GetRealStatus is a Co-Simulation status: Model Exchange refuses it.)
+                    if check(unsafe { fmi2SetFMUstate(c, st) }, "set state") == fmi2OK && !s.me {
                         unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut s.time) };
                     }
                 }
@@ -360,7 +566,8 @@ pub fn run_on(data: &[u8], only: Option<usize>) {
                     fmi2DeSerializeFMUstate(c, buf.as_ptr() as *const fmi2Byte, buf.len(), &mut out)
                 };
                 if check(r, "deserialize") == fmi2OK {
-                    if check(unsafe { fmi2SetFMUstate(c, out) }, "restore") == fmi2OK {
+                    // (fmi2GetRealStatus is a Co-Simulation status: Model Exchange refuses it.)
+                    if check(unsafe { fmi2SetFMUstate(c, out) }, "restore") == fmi2OK && !s.me {
                         unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut s.time) };
                     }
                     s.states.push(out);
