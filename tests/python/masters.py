@@ -1,6 +1,12 @@
 """The FMI masters of the cross-master matrix, each running the same scenario on one FMU and
 returning the outputs at every communication point. Each run records the FMU's call
-sequence through the GEARFMU_CALL_LOG trace of the FMI layer."""
+sequence through the GEARFMU_CALL_LOG trace of the FMI layer.
+
+Model Exchange (ME_SCENARIOS, ME_MASTERS): the scenarios of the matrix that are ODEs with
+events (no wave shafts, no TLM ports) and the Drivetrain start-up with massless shafts, run
+in Model Exchange by fmpy (simulate_fmu with CVODE) and by the Rust `fmi` crate's ME import
+with a DOPRI5 loop of its own (examples/fmi_crate_me.rs); each master runs at a relative
+tolerance given to it, so the test can estimate each run's error from a tighter run."""
 import contextlib
 import os
 import pathlib
@@ -239,6 +245,86 @@ def run_fmi_crate(fmu, scenario, names):
         data = np.loadtxt(out.name, delimiter=",", ndmin=2)
     return data[1:, 1:]
 
+
+# Model Exchange -------------------------------------------------------------------------------
+
+# The ME-capable scenarios of SCENARIOS (all but the wave shafts and the TLM ports, which
+# Model Exchange refuses by design) and the Drivetrain's start-up with massless shafts.
+ME_SCENARIOS = {
+    "GearStage": ["seed003_rated", "rect_rattle", "bearings_rattle", "random_backlash"],
+    "Shaft": ["shaft_massless"],
+    "InductionMotor": ["motor_start"],
+    "Load": ["load_ramp", "load_fan"],
+    "Drivetrain": ["drivetrain_massless"],
+}
+
+
+def me_refused(fmu, scenario):
+    """Whether the FMU refuses the scenario in Model Exchange (fmi2ExitInitializationMode returns
+    fmi2Error, as for wave shafts and TLM couplings, set or by default): asked of the FMU."""
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Model
+
+    _, _, sv = read_scenario(scenario)
+    md = model_description(fmu)
+    m = FMU2Model(guid=md.guid, unzipDirectory=extracted(fmu), modelIdentifier=md.modelExchange.modelIdentifier,
+                  instanceName="me-refused")
+    m.instantiate()
+    try:
+        m.setupExperiment(startTime=0.0)
+        m.enterInitializationMode()
+        set_ = setter(m, md)
+        for k, v in sv.items():
+            set_(k, v)
+        try:
+            m.exitInitializationMode()
+            return False
+        except FMICallException:
+            return True
+    finally:
+        m.freeInstance()
+
+
+def on_grid(times, values, stop, step):
+    """The rows at t = step, 2 step, ..., stop of an ME result that also has rows at events
+    (the last row of each communication time: after the event iteration there)."""
+    n = int(round(stop / step))
+    out = np.empty((n, values.shape[1]))
+    for i in range(n):
+        k = np.nonzero(np.abs(times - (i + 1) * step) <= 1e-9 * step)[0]
+        assert len(k), f"no output row at t = {(i + 1) * step}"
+        out[i] = values[k[-1]]
+    return out
+
+
+def run_fmpy_me(fmu, scenario, names, rtol):
+    """fmpy.simulate_fmu in Model Exchange with CVODE at relative tolerance `rtol` (fmpy's
+    absolute tolerance: rtol times each state's nominal)."""
+    stop, step, sv = read_scenario(scenario)
+    r = fmpy.simulate_fmu(extracted(fmu), fmi_type="ModelExchange", solver="CVode", relative_tolerance=rtol,
+                          stop_time=stop, output_interval=step, start_values=sv, output=names,
+                          model_description=model_description(fmu))
+    return on_grid(r["time"], np.column_stack([r[n] for n in names]), stop, step)
+
+
+def run_fmi_crate_me(fmu, scenario, names, rtol):
+    """The Rust `fmi` crate's Model Exchange import (instantiate_me) with the DOPRI5 loop of
+    examples/fmi_crate_me.rs at relative tolerance `rtol`."""
+    exe = os.environ.get("GEARFMU_FMI_CRATE_ME")
+    cmd = [exe] if exe else ["cargo", "run", "--quiet", "--release", "--example", "fmi_crate_me", "--"]
+    with tempfile.NamedTemporaryFile(suffix=".csv") as out:
+        subprocess.run(
+            [*cmd, str(fmu), str(ROOT / "tests" / "scenarios" / f"{scenario}.txt"), out.name, repr(rtol), *names],
+            cwd=ROOT, check=True, env=dict(os.environ), capture_output=True,
+        )
+        data = np.loadtxt(out.name, delimiter=",", ndmin=2)
+    return data[1:, 1:]
+
+
+ME_MASTERS = {
+    "fmpy simulate_fmu ME": (run_fmpy_me, "fmpy's Model Exchange driver, CVODE (BDF) with its root finding"),
+    "fmi crate ME (Rust)": (run_fmi_crate_me, "fmi 0.8 instantiate_me, DOPRI5 loop with bisection on the dense output"),
+}
 
 MASTERS = {
     "fmpy simulate_fmu": (run_fmpy_simulate, "fmpy's fixed-step CS driver; inputs from start values"),

@@ -1,6 +1,11 @@
 """Cross-master matrix (issue 3): every FMU of dist/ through every master on the same
 scenario, compared with fmpy.simulate_fmu; fmutool -check on every FMU. Writes
-out/compatibility.md (master x FMU: runs / agrees / notes) and out/call-sequences/*.txt."""
+out/compatibility.md (master x FMU: runs / agrees / notes) and out/call-sequences/*.txt.
+
+Model Exchange: every ME-capable scenario (masters.ME_SCENARIOS) in every master of the
+matrix that imports ME (masters.ME_MASTERS: fmpy with CVODE, the Rust fmi crate with a DOPRI5
+loop), compared with the same CS reference run (test_model_exchange_agrees_with_the_cs_reference,
+whose docstring gives the tolerance)."""
 import pathlib
 import subprocess
 import sys
@@ -8,8 +13,9 @@ import sys
 import numpy as np
 import pytest
 from conftest import ROOT, write_report
-from masters import (MASTERS, OUTPUTS, SCENARIOS, call_features, call_log, compress_calls, outputs_for, reference_run,
-                     run_fmpy_simulate)
+from conftest import model_description, read_scenario
+from masters import (MASTERS, ME_MASTERS, ME_SCENARIOS, OUTPUTS, SCENARIOS, call_features, call_log, compress_calls,
+                     me_refused, outputs_for, reference_run, run_fmpy_simulate)
 
 DIST = sorted((ROOT / "dist").glob("*.fmu"))
 TOL = 1e-9
@@ -34,10 +40,14 @@ def write_table():
         f"{', '.join(OUTPUTS['GearStage'])}; the TLM scenarios add `TLM_OUTPUTS`: c, c_rate, Zc, tau_line) at every",
         "communication point are compared with `fmpy.simulate_fmu`",
         f"(max |difference| / max |value|, limit {TOL:g}). Call sequences: `out/call-sequences/`.",
+        "Model Exchange rows (`(ME)`): the ME-capable scenarios in the masters that import Model Exchange,",
+        "against the same CS reference within the sum of both runs' estimated errors (see",
+        "`test_model_exchange_agrees_with_the_cs_reference`); agrees = within that bound at every point.",
     ]
     rows = []
-    for (master, fmu), (runs, err, note) in sorted(RESULTS.items()):
-        agrees = "yes" if runs and err <= TOL else "no"
+    for (master, fmu), res in sorted(RESULTS.items()):
+        runs, err, note = res[:3]
+        agrees = "yes" if runs and (res[3] if len(res) > 3 else err <= TOL) else "no"
         rows.append((master, fmu, "yes" if runs else "no", agrees, f"{err:.1e}", note))
     write_report("compatibility.md", "Cross-master compatibility matrix", intro,
                  ["master", "FMU", "runs", "agrees", "max rel. difference", "notes"], rows)
@@ -103,3 +113,101 @@ def test_tlm_mid_torque_at_a_cell_boundary_is_master_independent(tmp_path):
     diff = np.max(np.abs(got - ref), axis=0) / np.max(np.abs(ref), axis=0)
     assert diff[1] < 1e-12 and diff[2] < 1e-12, diff  # the waves agree
     assert diff[0] <= TOL, f"tau_mid differs by {diff[0]:.2f} of its range"
+
+
+# ----------------------------------------------------------------------------------------------
+# Model Exchange
+
+ME_RTOL, ME_TIGHT_RTOL, CS_TIGHT_RTOL = 1e-10, 1e-12, 1e-11
+ME_FACTOR, ME_FLOOR = 10.0, 100 * ME_RTOL
+ME_CASES = [(fmu, sc) for fmu in DIST for sc in ME_SCENARIOS.get(fmu.stem, [])]
+_CS_TIGHT = {}
+
+
+def test_every_me_capable_scenario_runs_in_model_exchange():
+    """Each scenario of the CS matrix runs in ME too unless the FMU refuses it in Model Exchange
+    (wave shafts and TLM couplings, set by the scenario or by default: the Drivetrain start-up's
+    wave shafts, whose ME variant is drivetrain_massless); every ME scenario is accepted."""
+    for fmu in DIST:
+        if model_description(str(fmu)).modelExchange is None:
+            continue
+        assert ME_SCENARIOS.get(fmu.stem), f"add a Model Exchange scenario for {fmu.stem}"
+        for sc in SCENARIOS.get(fmu.stem, []):
+            assert sc in ME_SCENARIOS[fmu.stem] or me_refused(str(fmu), sc), (fmu.stem, sc)
+        for sc in ME_SCENARIOS[fmu.stem]:
+            assert not me_refused(str(fmu), sc), (fmu.stem, sc)
+
+
+def cs_tight(fmu, scenario, names):
+    """The CS reference's scenario at rtol = 1e-11 (the FMU's own solver tolerance, 1e-8 by
+    default); for an FMU without `rtol` (the massless Shaft, a closed form per step) the
+    reference itself."""
+    stop, step, sv = read_scenario(scenario)
+    if "rtol" not in {v.name for v in model_description(fmu).modelVariables}:
+        return reference_run(fmu, scenario, names)
+    key = (fmu, scenario, tuple(names))
+    if key not in _CS_TIGHT:
+        import fmpy
+        from conftest import extracted
+        r = fmpy.simulate_fmu(extracted(fmu), stop_time=stop, output_interval=step, step_size=step,
+                              start_values=dict(sv, rtol=CS_TIGHT_RTOL), output=names,
+                              model_description=model_description(fmu))
+        _CS_TIGHT[key] = np.column_stack([r[n] for n in names])[1:]
+    return _CS_TIGHT[key]
+
+
+@pytest.mark.parametrize("fmu,scenario", ME_CASES, ids=[f"{f.stem}-{s}" for f, s in ME_CASES])
+@pytest.mark.parametrize("master", list(ME_MASTERS))
+def test_model_exchange_agrees_with_the_cs_reference(master, fmu, scenario):
+    """The ME run (the master's solver at rtol 1e-10) against the CS reference of the matrix
+    (fmpy.simulate_fmu in CS, the FMU's DOPRI5 at its default rtol 1e-8), at every
+    communication point, relative to each output's largest value. Both approximate one
+    solution, so their difference is bounded by the sum of their errors:
+    - the CS reference's error, estimated from the same run at rtol 1e-11 (whose own error is
+      about 1/1000 of it): e_cs = |CS(1e-8) - CS(1e-11)|, as its running maximum over time (a
+      difference that happens to cross 0 is no smaller error), with a factor 10 for an
+      estimate that understates;
+    - the ME run's error: the same dynamics at a 100 times tighter tolerance amplify its local
+      errors by as much as the CS run's (e_cs / 100, inside the factor 10), plus its own
+      accumulated local error where nothing amplifies, 100 rtol = 1e-8.
+    So: |ME - CS| <= 10 e_cs + 1e-8. The bound deliberately does not use the ME run's own
+    estimate e_me = |ME(1e-10) - ME(1e-12)| (reported): an FMU defect that makes the ME result
+    depend on where the solver stops inflates e_me and would loosen the bound (the stale
+    stiffness segment of rect_rattle before the fix: 41 % at t = 3.1 ms, with e_me as large,
+    where 10 e_cs + 1e-8 is 8e-7). In the rattling scenarios (rect_rattle, bearings_rattle,
+    random_backlash) the impacts amplify every error and the CS reference itself is accurate
+    only at first: the bound stays below 1e-6 for the first 0.2 ms (random_backlash), 1.5 ms
+    (bearings_rattle) and 5.5 ms (rect_rattle), and e_cs grows to O(1) by the end; the bound
+    follows it, tight while the reference is (measured: |ME - CS| up to 0.58 of it)."""
+    run, note = ME_MASTERS[master]
+    fmu = str(fmu)
+    outputs = outputs_for(pathlib.Path(fmu).stem, scenario)
+    ref = reference_run(fmu, scenario, outputs)
+    ref_tight = cs_tight(fmu, scenario, outputs)
+    label = (master, f"{pathlib.Path(fmu).stem} / {scenario} (ME)")
+    RESULTS[label] = (False, float("nan"), note)
+    with call_log() as calls:
+        got = run(fmu, scenario, outputs, ME_RTOL)
+    tight = run(fmu, scenario, outputs, ME_TIGHT_RTOL)
+    assert got.shape == ref.shape == tight.shape, (got.shape, ref.shape, tight.shape)
+    names = [c[1] for c in calls if len(c) > 1]
+    assert "fmi2GetDerivatives" in names and "fmi2DoStep" not in names, "the master ran our FMU in Model Exchange"
+    assert not any(c[2] != "0" for c in calls if len(c) > 2), "every call returned fmi2OK"
+    scale = np.max(np.abs(ref), axis=0)
+    scale[scale == 0] = 1.0
+    err = np.abs(got - ref) / scale
+    e_cs = np.maximum.accumulate(np.abs(ref - ref_tight) / scale, axis=0)
+    e_me = np.maximum.accumulate(np.abs(got - tight) / scale, axis=0)
+    bound = ME_FACTOR * e_cs + ME_FLOOR
+    # Where the bound is tight (1e-6 or below at every output): the share of the run.
+    strict = np.all(bound <= 1e-6, axis=1)
+    window = len(strict) if strict.all() else int(np.argmin(strict))
+    in_window = float(err[:window].max()) if window else float("nan")
+    RESULTS[label] = (True, float(err.max()), f"{note}; rtol 1e-10; bound 10 e_cs + 1e-8 <= 1e-6 over "
+                      f"{window / len(strict):.0%} of the run, max difference there {in_window:.1e}; max difference / "
+                      f"bound {float((err / bound).max()):.2f}; ME's own estimate e_me up to {float(e_me.max()):.1e}",
+                      bool(np.all(err <= bound)))
+    i, j = np.unravel_index(np.argmax(err / bound), err.shape)
+    assert np.all(err <= bound), (
+        f"{outputs[j]} at row {i} (t = {(i + 1) * read_scenario(scenario)[1]:g}): difference {err[i, j]:.2e} of its "
+        f"range, bound {bound[i, j]:.2e} (e_cs {e_cs[i, j]:.1e}, e_me {e_me[i, j]:.1e})")
