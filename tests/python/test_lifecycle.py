@@ -235,7 +235,8 @@ def test_status_cancel_directional_and_output_derivatives(hx):
         s.cancelStep()
     with pytest.raises(FMICallException):
         s.getDirectionalDerivative([hx.vr["mesh.force"]], [hx.vr["flange_a.tau"]], [1.0])
-    assert "not provided" in hx.last_error()
+    # Co-Simulation declares providesDirectionalDerivative="false": a Model Exchange function.
+    assert "is a Model Exchange function" in hx.last_error()
     s.reset()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
