@@ -20,6 +20,7 @@ import numpy as np
 from conftest import extracted, model_description, simulate
 from fmpy.fmi2 import (
     FMU2Model,
+    FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
     fmi2CallbackFunctions,
@@ -30,8 +31,11 @@ from masters import setter, split
 
 
 class Log:
-    """fmpy logger callback (`simulate_fmu(..., logger=Log())`): keeps (status, category,
-    message) of every message the FMU logs."""
+    """Logger callback (`me_loop(..., logger=Log())`, `cs_loop`): keeps (status, category,
+    message) of every message the FMU logs. Not for `fmpy.simulate_fmu(logger=...)`: that
+    routes fmpy's one process-wide logger proxy (fmpy/logging) to the callback and leaves it
+    there after the run, so every later instance with fmpy's default callbacks calls the freed
+    callback and the process crashes."""
 
     def __init__(self):
         self.messages = []
@@ -67,6 +71,48 @@ def simulate_cs(fmu, stop, step, start_values, outputs, rtol):
     """The same FMU in Co-Simulation (fmpy simulate_fmu, communication step `step`), its own
     solver at relative tolerance `rtol` (the FMU's `rtol` parameter)."""
     return simulate(fmu, stop, step, dict(start_values, rtol=rtol), outputs)
+
+
+def callbacks_for(logger):
+    """FMI callbacks that hand the FMU's messages to `logger` directly (no fmpy proxy: our
+    FMUs pass the message as the whole format string, with no arguments)."""
+    libc = ctypes.CDLL(None)
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(libc.calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(libc.free)
+    return cb
+
+
+def cs_loop(fmu, stop, step, start_values, outputs, logger):
+    """The FMU in Co-Simulation with fixed steps `step` to `stop`, its messages to `logger`;
+    the Real `outputs` at every communication point (a structured array with "time")."""
+    md = model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extracted(fmu), modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="cs-loop")
+    cb = callbacks_for(logger)
+    s.instantiate(callbacks=cb)
+    try:
+        params, inputs = split(start_values, md)
+        set_ = setter(s, md)
+        s.setupExperiment(startTime=0.0, stopTime=stop)
+        for k, v in inputs.items():
+            set_(k, v)
+        s.enterInitializationMode()
+        for k, v in params.items():
+            set_(k, v)
+        s.exitInitializationMode()
+        out_vr = [vr[n] for n in outputs]
+        n = int(round(stop / step))
+        rows = [[0.0, *s.getReal(out_vr)]]
+        for i in range(n):
+            s.doStep(currentCommunicationPoint=i * step, communicationStepSize=step)
+            rows.append([(i + 1) * step, *s.getReal(out_vr)])
+        s.terminate()
+    finally:
+        s.freeInstance()
+    return np.rec.fromarrays(np.array(rows).T, names=["time", *outputs])
 
 
 @dataclass
@@ -123,13 +169,7 @@ def me_loop(fmu, stop, step, start_values, outputs, rtol, track=("mesh.contact",
     md = model_description(fmu)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     track = [n for n in track if n in vr]
-    callbacks = None
-    if logger is not None:
-        libc = ctypes.CDLL(None)
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(libc.calloc)
-        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(libc.free)
+    callbacks = None if logger is None else callbacks_for(logger)
     m = FMU2Model(guid=md.guid, unzipDirectory=extracted(fmu), modelIdentifier=md.modelExchange.modelIdentifier,
                   instanceName="me-loop")
     m.instantiate(callbacks=callbacks)

@@ -26,7 +26,7 @@ import pytest
 from conftest import J_A, J_B, K_MEAN, M_RED, RB_A, RB_B, ROOT, W_RATED, read_scenario, rel_max_err, simulate
 from fmpy.fmi1 import FMICallException
 from masters import outputs_for
-from me_runs import Log, me_loop, simulate_cs, simulate_me
+from me_runs import Log, cs_loop, me_loop, simulate_cs, simulate_me
 from test_physics import closed_form_delta
 
 SIGNALS = ["flange_a.phi", "flange_b.phi", "flange_a.w", "flange_b.w", "mesh.delta", "mesh.force",
@@ -196,7 +196,7 @@ def test_wave_and_tlm_refused_in_me(fmu_stem, scenario, changes, variable, fix):
     # CS: the same configuration runs.
     outs = outputs_for(fmu_stem, scenario)
     cs_log = Log()
-    r = simulate(fmu, stop, step, sv, outs, logger=cs_log)
+    r = cs_loop(fmu, stop, step, sv, outs, cs_log)
     assert not cs_log.errors(), cs_log.errors()
     assert len(r) == int(round(stop / step)) + 1 and all(np.all(np.isfinite(r[k])) for k in outs)
     # ME with the fix: runs.
