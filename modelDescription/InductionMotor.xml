@@ -186,13 +186,13 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="5" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="6" dependencies="1 24 26 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="7" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="9" dependencies="3 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="1 24 26 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="4" dependencies="33" dependenciesKind="dependent"/>
+      <Unknown index="5" dependencies="32" dependenciesKind="dependent"/>
+      <Unknown index="6" dependencies="1 24 26 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="28 29 30 31" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="28 29 30 31" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="3 32" dependenciesKind="dependent dependent"/>
+      <Unknown index="27" dependencies="1 24 26" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="34" dependencies="2 3 28 29 30"/>

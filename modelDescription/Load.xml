@@ -125,11 +125,11 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies="22 23" dependenciesKind="dependent dependent"/>
-      <Unknown index="4" dependencies="22 23" dependenciesKind="dependent dependent"/>
-      <Unknown index="5" dependencies="1 2 18 20 22 23" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="6" dependencies="2 22 23" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="21" dependencies="1 18 20 22 23" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="3" dependencies="22" dependenciesKind="dependent"/>
+      <Unknown index="4" dependencies="23" dependenciesKind="dependent"/>
+      <Unknown index="5" dependencies="1 2 18 20 23" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="6" dependencies="2 23" dependenciesKind="dependent dependent"/>
+      <Unknown index="21" dependencies="1 18 20" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="24" dependencies="23"/>

@@ -159,19 +159,19 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="5" dependencies="1 2 3 4 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="6" dependencies="1 2 3 4 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="7" dependencies="1 3 30 31" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies="1 2 3 4 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="9" dependencies="1 3 30 31" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="10" dependencies="30 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="11" dependencies="30 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="23" dependencies="30 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="24" dependencies="30 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="25" dependencies="30 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="26" dependencies="30 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="27" dependencies="30 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="28" dependencies="30 31" dependenciesKind="dependent dependent"/>
+      <Unknown index="5" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="6" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="1 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="1 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="10" dependencies="31" dependenciesKind="dependent"/>
+      <Unknown index="11" dependencies="30" dependenciesKind="dependent"/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="32" dependencies="1 2 3 4"/>

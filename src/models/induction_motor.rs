@@ -519,6 +519,11 @@ impl Model for InductionMotor {
         me_dependencies::initial_dependencies(i)
     }
 
+    /// From the output equations ([`me_dependencies::output_state_dependencies`]).
+    fn me_output_state_dependencies(v: u32) -> Vec<usize> {
+        me_dependencies::output_state_dependencies(v)
+    }
+
     fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
         Some(self)
     }

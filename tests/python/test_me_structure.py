@@ -68,6 +68,10 @@ def write_table():
                   "declared, not observed"], rows)
 
 
+# FMUs whose <Outputs> state dependencies are exact (the others: every state).
+EXACT_OUTPUTS = {"InductionMotor", "Load", "Shaft"}
+
+
 def declared(md, unknowns):
     return {u.variable.name: {d.name for d in (u.dependencies or [])} for u in unknowns}
 
@@ -251,13 +255,16 @@ def test_derivatives_declaration_equals_perturbation(name):
     RESULTS[(name, "Derivatives")] = (len(cfgs), knowns, n_decl, n_obs, n_decl - n_obs)
     UNOBSERVED[(name, "Derivatives")] = [f"{d} <- {k}" for d, deps in decl.items()
                                          for k in sorted(deps - seen[d])]
-    # <Outputs>: the states an output reads, observed, must be declared (the declaration is
-    # every state: conservative, counted in the report).
+    # <Outputs>: the states an output reads, observed, must be declared; for the FMUs whose
+    # lists are derived from their output equations (EXACT_OUTPUTS) they must be equal, the
+    # others declare every state (conservative, counted in the report).
+    states = {v.name for v in me_vars(md) if v.name.startswith("state.")}
     for o, st in seen_out.items():
         extra = st - out_decl[o]
         if extra:
             problems.append(f"output {o} changes with the states {sorted(extra)}, not declared")
-    states = {v.name for v in me_vars(md) if v.name.startswith("state.")}
+        if name in EXACT_OUTPUTS and (out_decl[o] & states) != st:
+            problems.append(f"output {o} declares the states {sorted(out_decl[o] & states)}, observed {sorted(st)}")
     n_out_decl = sum(len(out_decl[o] & states) for o in seen_out)
     RESULTS[(name, "Outputs (states)")] = (len(cfgs), len(states), n_out_decl, sum(map(len, seen_out.values())),
                                            n_out_decl - sum(map(len, seen_out.values())))

@@ -56,3 +56,16 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
     d.sort_unstable();
     d
 }
+
+/// `<Outputs>`, the states an output reads directly: the angle and speed are states; the
+/// air-gap torque, the stator current and so the acceleration are functions of the four flux
+/// linkages (the currents follow from the fluxes by the inductance matrix); the slip reads the
+/// speed; `flange.tau_line` is the torque input (TLM has no Model Exchange form).
+pub(super) fn output_state_dependencies(v: u32) -> Vec<usize> {
+    match v {
+        vr::PHI => vec![5],
+        vr::W | vr::SLIP => vec![4],
+        vr::A | vr::TAU_EL | vr::I_S => vec![0, 1, 2, 3],
+        _ => vec![],
+    }
+}

@@ -32,3 +32,14 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
     d.sort_unstable();
     d
 }
+
+/// `<Outputs>`, the states an output reads directly: the angle and speed are the states; the
+/// acceleration and the load torque read the speed (the fan law `-c w|w|`); `flange.tau_line`
+/// is the torque input (TLM has no Model Exchange form).
+pub(super) fn output_state_dependencies(v: u32) -> Vec<usize> {
+    match v {
+        vr::PHI => vec![0],
+        vr::W | vr::A | vr::TAU_LOAD => vec![1],
+        _ => vec![],
+    }
+}

@@ -31,3 +31,14 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
         _ => unreachable!("Shaft has 4 state and derivative variables, not {i}"),
     }
 }
+
+/// `<Outputs>`, the states an output reads directly: only the energy accounts are states
+/// (`energy.input`, `energy.dissipated`); the torques, twist and stored energy of the massless
+/// shaft are functions of the end inputs.
+pub(super) fn output_state_dependencies(v: u32) -> Vec<usize> {
+    match v {
+        vr::E_INPUT => vec![0],
+        vr::E_DISSIPATED => vec![1],
+        _ => vec![],
+    }
+}
