@@ -3,7 +3,8 @@
 //! other export.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 use super::carray::{In, Out};
-use super::exports::{discard, guard};
+use super::exports::guard;
+use super::exports_status::discard;
 use super::types::*;
 
 fn ok(r: Result<(), String>) -> Result<fmi2Status, String> {

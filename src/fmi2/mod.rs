@@ -6,6 +6,7 @@ mod checks;
 pub mod exchange;
 pub mod exports;
 pub mod exports_me;
+pub mod exports_status;
 pub mod instance;
 pub mod logger;
 pub mod model_description;
