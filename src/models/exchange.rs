@@ -175,6 +175,36 @@ mod tests {
     }
 }
 
+/// The [`Exchange`] methods of a model whose fields `sys` (the ODE system), `integ` (its
+/// [`crate::integrator::Integrator`]) and `t` (the model's time) hold everything, and whose
+/// states are the integrator's as they are ([`integrated`]): `set_time`, `states`,
+/// `set_states`, `nominals`, `derivatives`, `take_inputs`. Expanded inside the model's
+/// `impl Exchange`.
+#[macro_export]
+macro_rules! exchange_integrated {
+    () => {
+        fn set_time(&mut self, t: f64) {
+            self.t = t;
+            $crate::models::exchange::integrated::set_time(&mut self.integ, t);
+        }
+        fn states(&self, x: &mut [f64]) {
+            $crate::models::exchange::integrated::states(&self.integ, self.t, x);
+        }
+        fn set_states(&mut self, x: &[f64]) {
+            $crate::models::exchange::integrated::set_states(&mut self.integ, x);
+        }
+        fn nominals(&self, x: &mut [f64]) {
+            $crate::models::exchange::integrated::nominals(&self.integ, x);
+        }
+        fn derivatives(&self, dx: &mut [f64]) {
+            $crate::models::exchange::integrated::derivatives(&self.sys, &self.integ, self.t, dx);
+        }
+        fn take_inputs(&mut self, inputs: &[$crate::models::InputSignal]) {
+            $crate::models::exchange::integrated::take_inputs(&mut self.sys, inputs);
+        }
+    };
+}
+
 /// The pieces of [`Exchange`] that every model integrated by the shared integrator has in
 /// common: its state vector is the integrator's (padded with zeros to the model's count).
 pub mod integrated {

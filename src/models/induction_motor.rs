@@ -19,7 +19,7 @@ use super::{
     Variable,
 };
 use crate::integrator::{Integrator, System, MAX_INDICATORS};
-use crate::models::exchange::{integrated, EventUpdate};
+use crate::models::exchange::EventUpdate;
 use crate::physics::induction_machine::Machine;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -374,28 +374,10 @@ impl crate::models::exchange::Exchange for InductionMotor {
     fn refusal(&self) -> Option<ModelError> {
         super::port::me_refusal(&self.sys.ports, &["flange."])
     }
-    fn set_time(&mut self, t: f64) {
-        self.t = t;
-        integrated::set_time(&mut self.integ, t);
-    }
-    fn states(&self, x: &mut [f64]) {
-        integrated::states(&self.integ, self.t, x);
-    }
-    fn set_states(&mut self, x: &[f64]) {
-        integrated::set_states(&mut self.integ, x);
-    }
-    fn nominals(&self, x: &mut [f64]) {
-        integrated::nominals(&self.integ, x);
-    }
-    fn derivatives(&self, dx: &mut [f64]) {
-        integrated::derivatives(&self.sys, &self.integ, self.t, dx);
-    }
+    crate::exchange_integrated!();
     fn indicators(&self, _z: &mut [f64]) {}
     fn event_update(&mut self) -> Result<EventUpdate, ModelError> {
         Ok(EventUpdate::default())
-    }
-    fn take_inputs(&mut self, inputs: &[InputSignal]) {
-        integrated::take_inputs(&mut self.sys, inputs);
     }
     fn refresh(&mut self) {}
 }

@@ -3,7 +3,7 @@
 //! stage by stage), the load law's kinks and the random-backlash grids as time events.
 //! Wave shafts (`shaftModel = 2`) make the drive a system with delays and are refused.
 use super::*;
-use crate::models::exchange::{integrated, EventUpdate, Exchange, StateVar};
+use crate::models::exchange::{EventUpdate, Exchange, StateVar};
 use crate::models::mesh::ME_INDICATORS;
 
 /// Indicators: one block per possible stage.
@@ -72,22 +72,7 @@ impl Exchange for Drivetrain {
         }
         crate::models::port::me_refusal(&self.sys.ports, &["motor.", "load."])
     }
-    fn set_time(&mut self, t: f64) {
-        self.t = t;
-        integrated::set_time(&mut self.integ, t);
-    }
-    fn states(&self, x: &mut [f64]) {
-        integrated::states(&self.integ, self.t, x);
-    }
-    fn set_states(&mut self, x: &[f64]) {
-        integrated::set_states(&mut self.integ, x);
-    }
-    fn nominals(&self, x: &mut [f64]) {
-        integrated::nominals(&self.integ, x);
-    }
-    fn derivatives(&self, dx: &mut [f64]) {
-        integrated::derivatives(&self.sys, &self.integ, self.t, dx);
-    }
+    crate::exchange_integrated!();
     fn indicators(&self, z: &mut [f64]) {
         z[..INDICATORS].fill(1.0);
         let kin = self.sys.mesh_kin(self.t, &self.integ.y);
@@ -118,9 +103,6 @@ impl Exchange for Drivetrain {
             states_changed: self.integ.y != y,
             next_time,
         })
-    }
-    fn take_inputs(&mut self, inputs: &[InputSignal]) {
-        integrated::take_inputs(&mut self.sys, inputs);
     }
     fn refresh(&mut self) {
         let held = self.sys.inputs;
