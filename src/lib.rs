@@ -6,6 +6,7 @@
 //! 3. [`models`]: one file per FMU (states, derivatives, events, variable table).
 //! 4. [`fmi2`]: the FMI 2.0 Co-Simulation layer, written once for all models.
 pub mod fmi2;
+pub mod fmi3;
 pub mod integrator;
 pub mod models;
 pub mod physics;

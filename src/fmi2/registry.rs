@@ -37,14 +37,26 @@ const fn entry<M: Model>() -> Entry {
     }
 }
 
-/// Every model.
-pub const MODELS: &[Entry] = &[
-    entry::<GearStage>(),
-    entry::<Shaft>(),
-    entry::<InductionMotor>(),
-    entry::<Load>(),
-    entry::<Drivetrain>(),
-];
+/// Code generic over the model, run for every model by [`visit`] (the FMI 3.0 layer builds
+/// its variable tables and modelDescriptions with it).
+pub trait Visit {
+    fn model<M: Model>(&mut self);
+}
+
+/// The one list of models: [`MODELS`] and [`visit`] are written from it.
+macro_rules! models {
+    ($($m:ty),* $(,)?) => {
+        /// Every model.
+        pub const MODELS: &[Entry] = &[$(entry::<$m>()),*];
+
+        /// Runs `v` for every model, in the order of [`MODELS`].
+        pub fn visit(v: &mut impl Visit) {
+            $(v.model::<$m>();)*
+        }
+    };
+}
+
+models!(GearStage, Shaft, InductionMotor, Load, Drivetrain);
 
 /// A new instance of the model with this GUID for `interface`, finding its resource files
 /// in `resources`; the logger back if there is none.
