@@ -7,6 +7,7 @@
 //! 4. [`fmi2`]: the FMI 2.0 Co-Simulation layer, written once for all models.
 pub mod fmi2;
 pub mod fmi3;
+pub mod fmu;
 pub mod integrator;
 pub mod models;
 pub mod physics;

@@ -2,7 +2,7 @@
 //! variable table: names, value references, causality, variability, start values, units,
 //! declared types and ModelStructure. The XML and the table can never drift apart.
 use gearfmu::fmi2::model_description::{causality, model_description, real, variability};
-use gearfmu::fmi2::registry;
+use gearfmu::fmu::registry;
 use gearfmu::models::gear_stage::GearStage;
 use gearfmu::models::{Causality, Kind, Model};
 use quick_xml::events::Event;

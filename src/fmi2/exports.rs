@@ -1,161 +1,32 @@
 //! The 34 exported `fmi2*` functions of the common and Co-Simulation API.
 //!
-//! Every function catches panics ([`guard`]): a panic becomes `fmi2Fatal` with a logged
-//! message, and the instance refuses further calls. Pointers from the master are checked for
-//! NULL; an instance pointer carries a magic number so a freed or foreign pointer is refused.
+//! Every function runs under the shared guard ([`crate::fmu::component::guard`]): a panic
+//! becomes `fmi2Fatal` with a logged message, and the instance refuses further calls. Pointers
+//! from the master are checked for NULL; an instance pointer carries a magic number so a freed,
+//! foreign or FMI 3.0 pointer is refused.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
-use super::carray::{In, Out};
-use super::instance::{FmuInstance, Interface};
-use super::logger::{Category, Logger};
-use super::registry;
+use super::callbacks::{Fmi2Sink, NAMES};
 use super::types::*;
+use crate::fmu::carray::{In, Out};
+use crate::fmu::component::{self, guard_free, ok, string};
+use crate::fmu::instance::{FmuInstance, Interface};
+use crate::fmu::logger::{Category, Logger};
 // The status inquiries live in their own file; callers reach every export through this module.
 pub use super::exports_status::*;
 use std::ffi::CStr;
 use std::os::raw::c_char;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const INSTANCE_MAGIC: u64 = 0x6765_6172_666d_7532; // "gearfmu2"
-const STATE_MAGIC: u64 = 0x6765_6172_7374_6174; // "gearstat"
-/// Serialized FMU state, little endian: magic (8 bytes), format version (4), total length in
-/// bytes (8), GUID length (4), GUID, body (postcard), CRC-32 (4) of everything before it.
-const STATE_FORMAT: u32 = 2;
-/// Bytes before the GUID.
-const STATE_HEAD: usize = 24;
 
-/// What the component pointer points to.
-pub struct Component {
-    magic: u64,
-    fatal: bool,
-    inst: Box<dyn FmuInstance>,
-}
-
-/// What an `fmi2FMUstate` points to.
-struct SavedState {
-    magic: u64,
-    guid: &'static str,
-    bytes: Vec<u8>,
-}
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
-        s.to_string()
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic".into()
-    }
-}
-
-/// Runs `f` on the instance behind `c`: NULL or foreign pointers give `fmi2Error`, an `Err`
-/// is logged and gives `fmi2Error` (error state), a panic gives `fmi2Fatal`.
+/// Runs `f` on the FMI 2.0 instance behind `c` (see [`component::guard`]).
 pub(super) fn guard(
     c: fmi2Component,
     api: &str,
     f: impl FnOnce(&mut dyn FmuInstance) -> Result<fmi2Status, String>,
 ) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Error;
-    }
-    let comp = c as *mut Component;
-    // SAFETY: a non-NULL component was returned by fmi2Instantiate and not yet freed (the
-    // FMI contract); the magic number catches most violations of that contract.
-    let comp = unsafe { &mut *comp };
-    if comp.magic != INSTANCE_MAGIC {
-        return fmi2Error;
-    }
-    if comp.fatal {
-        comp.inst.logger().log(
-            fmi2Fatal,
-            Category::Error,
-            &format!("{api}: the instance is in the fatal state after an internal error"),
-        );
-        return fmi2Error;
-    }
-    let inst = &mut *comp.inst;
-    if inst.logger().enabled(Category::All) {
-        inst.logger().log(fmi2OK, Category::All, api);
-    }
-    let status = run_guarded(comp, api, f);
-    let _ = catch_unwind(AssertUnwindSafe(|| comp.inst.logger().trace(api, status)));
-    status
-}
-
-fn run_guarded(
-    comp: &mut Component,
-    api: &str,
-    f: impl FnOnce(&mut dyn FmuInstance) -> Result<fmi2Status, String>,
-) -> fmi2Status {
-    let inst = &mut *comp.inst;
-    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(Ok(s)) => s,
-        Ok(Err(msg)) => {
-            let inst = &mut *comp.inst;
-            inst.logger().log(fmi2Error, Category::Error, &msg);
-            inst.set_error();
-            fmi2Error
-        }
-        Err(p) => {
-            comp.fatal = true;
-            let msg = format!("{api}: internal error (panic): {}", panic_text(&*p));
-            // The logger itself may be what panicked; never let that escape.
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                comp.inst.logger().log(fmi2Fatal, Category::Error, &msg)
-            }));
-            fmi2Fatal
-        }
-    }
-}
-
-/// Like [`guard`] for functions that need no instance.
-fn guard_free<T>(fallback: T, f: impl FnOnce() -> T) -> T {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or(fallback)
-}
-
-fn ok(r: Result<(), String>) -> Result<fmi2Status, String> {
-    r.map(|_| fmi2OK)
-}
-
-/// Borrows a C array of `n` elements; `n = 0` allows NULL.
-///
-/// # Safety
-/// `p` must point to `n` valid elements when `n > 0`.
-pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL"));
-    }
-    // SAFETY: the caller guarantees `n` valid elements at `p`.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// # Safety
-/// `p` must point to `n` writable elements when `n > 0`.
-pub(super) unsafe fn slice_mut<'a, T>(
-    p: *mut T,
-    n: usize,
-    what: &str,
-) -> Result<&'a mut [T], String> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL"));
-    }
-    // SAFETY: the caller guarantees `n` writable elements at `p`.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// # Safety
-/// `s` must be NULL or a NUL-terminated string.
-unsafe fn string(s: fmi2String) -> Option<String> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: the caller guarantees a NUL-terminated string.
-    Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+    // SAFETY: `c` is NULL or an instance of this layer not yet freed (the FMI contract; the
+    // magic number catches most violations).
+    unsafe { component::guard::<()>(c, INSTANCE_MAGIC, api, |inst, _| f(inst)) }
 }
 
 static TYPES_PLATFORM: &CStr = c"default";
@@ -192,76 +63,40 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: fmuResourceLocation is NULL or a NUL-terminated string (FMI contract).
         let resources = unsafe { string(fmuResourceLocation) }
             .as_deref()
-            .and_then(super::resources::folder_from_uri);
-        let logger = Logger::new(callbacks, name.as_deref().unwrap_or(""), loggingOn != 0);
-        let fail = |msg: String| {
-            logger.log(fmi2Error, Category::Error, &msg);
-            std::ptr::null_mut()
-        };
-        let Some(name) = name.filter(|n| !n.is_empty()) else {
-            return fail("fmi2Instantiate: instanceName must be a non-empty string".into());
-        };
-        let interface = if fmuType == fmi2CoSimulation {
-            Interface::CoSimulation
+            .and_then(crate::fmu::resources::folder_from_uri);
+        let logger = Logger::new(
+            Box::new(Fmi2Sink(callbacks)),
+            name.as_deref().unwrap_or(""),
+            loggingOn != 0,
+        );
+        let (interface, refused) = if fmuType == fmi2CoSimulation {
+            (Interface::CoSimulation, None)
         } else if fmuType == fmi2ModelExchange {
-            Interface::ModelExchange
+            (Interface::ModelExchange, None)
         } else {
-            return fail(format!(
-                "fmi2Instantiate: '{name}': fmuType = {fmuType} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-            ));
+            let why = format!(
+                "fmuType = {fmuType} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+            );
+            (Interface::CoSimulation, Some(why))
         };
-        let guid = guid.unwrap_or_default();
-        match registry::instantiate(&guid, logger, resources, interface) {
-            Ok(mut inst)
-                if interface == Interface::ModelExchange && !inst.supports_model_exchange() =>
-            {
-                inst.logger().log(
-                    fmi2Error,
-                    Category::Error,
-                    &format!(
-                        "fmi2Instantiate: '{name}': this model has no Model Exchange interface"
-                    ),
-                );
-                std::ptr::null_mut()
-            }
-            Ok(mut inst) => {
-                inst.logger().trace("fmi2Instantiate", fmi2OK);
-                Box::into_raw(Box::new(Component {
-                    magic: INSTANCE_MAGIC,
-                    fatal: false,
-                    inst,
-                })) as fmi2Component
-            }
-            Err(logger) => {
-                logger.log(
-                    fmi2Error,
-                    Category::Error,
-                    &format!("fmi2Instantiate: '{name}': unknown GUID {guid}"),
-                );
-                std::ptr::null_mut()
-            }
-        }
+        let req = component::Request {
+            name,
+            guid,
+            resources,
+            interface,
+            names: &NAMES,
+            magic: INSTANCE_MAGIC,
+            logger,
+            refused: refused.as_deref(),
+        };
+        component::instantiate(req, ()) as fmi2Component
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    guard_free((), || {
-        if c.is_null() {
-            return;
-        }
-        let comp = c as *mut Component;
-        // SAFETY: `c` came from fmi2Instantiate (checked by the magic number) and is freed once:
-        // the magic is cleared before the box is dropped.
-        unsafe {
-            if (*comp).magic != INSTANCE_MAGIC {
-                return;
-            }
-            (*comp).inst.logger().trace("fmi2FreeInstance", fmi2OK);
-            (*comp).magic = 0;
-            drop(Box::from_raw(comp));
-        }
-    })
+    // SAFETY: `c` is NULL or an instance of this layer (FMI contract; magic checked).
+    unsafe { component::free::<()>(c, INSTANCE_MAGIC, "fmi2FreeInstance") }
 }
 
 #[no_mangle]
@@ -271,17 +106,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guard(c, "fmi2SetDebugLogging", |inst| {
-        // SAFETY: `categories` holds `nCategories` strings (FMI contract), read one by one.
-        let cats = unsafe { In::new(categories, nCategories, "categories")? };
-        // SAFETY: each element is NULL or a NUL-terminated string (FMI contract).
-        let names = cats
-            .iter()
-            .map(|s| unsafe { string(s) }.unwrap_or_default());
-        inst.logger()
-            .set(loggingOn != 0, names)
-            .map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
-        Ok(fmi2OK)
+    let api = "fmi2SetDebugLogging";
+    guard(c, api, |inst| {
+        // SAFETY: `categories` holds `nCategories` strings (FMI contract).
+        unsafe { component::set_debug_logging(inst, loggingOn != 0, nCategories, categories, api) }
     })
 }
 
@@ -405,56 +233,22 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
-fn state_ref<'a>(s: fmi2FMUstate, guid: &str) -> Result<&'a mut SavedState, String> {
-    if s.is_null() {
-        return Err("FMU state is NULL".into());
-    }
-    // SAFETY: a non-NULL state was created by fmi2GetFMUstate or fmi2DeSerializeFMUstate
-    // (FMI contract); the magic number catches most violations.
-    let st = unsafe { &mut *(s as *mut SavedState) };
-    if st.magic != STATE_MAGIC {
-        return Err("FMU state pointer is not a gearfmu state (or was freed)".into());
-    }
-    if st.guid != guid {
-        return Err(format!("FMU state belongs to model {} not {guid}", st.guid));
-    }
-    Ok(st)
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, "fmi2GetFMUstate", |inst| {
-        if FMUstate.is_null() {
-            return Err("fmi2GetFMUstate: FMUstate is NULL".into());
-        }
-        let bytes = inst.save_state();
-        let guid = inst.guid();
-        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
-        let slot = unsafe { &mut *FMUstate };
-        if !slot.is_null() {
-            let st = state_ref(*slot, guid).map_err(|e| format!("fmi2GetFMUstate: {e}"))?;
-            st.bytes = bytes;
-        } else {
-            *slot = Box::into_raw(Box::new(SavedState {
-                magic: STATE_MAGIC,
-                guid,
-                bytes,
-            })) as fmi2FMUstate;
-        }
-        Ok(fmi2OK)
+    let api = "fmi2GetFMUstate";
+    // SAFETY: FMUstate is NULL or a writable state pointer (FMI contract).
+    guard(c, api, |inst| unsafe {
+        component::get_state(inst, FMUstate, api)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    guard(c, "fmi2SetFMUstate", |inst| {
-        let st = state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
-        let bytes = st.bytes.clone();
-        ok(inst.restore_state(&bytes))
-    })
+    let api = "fmi2SetFMUstate";
+    guard(c, api, |inst| component::set_state(inst, FMUstate, api))
 }
 
 #[no_mangle]
@@ -462,65 +256,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, "fmi2FreeFMUstate", |inst| {
-        if FMUstate.is_null() {
-            return Ok(fmi2OK);
-        }
-        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above).
-        let slot = unsafe { &mut *FMUstate };
-        if slot.is_null() {
-            return Ok(fmi2OK);
-        }
-        let st = state_ref(*slot, inst.guid()).map_err(|e| format!("fmi2FreeFMUstate: {e}"))?;
-        st.magic = 0;
-        // SAFETY: the state was created with Box::into_raw and is freed once (magic cleared).
-        drop(unsafe { Box::from_raw(st as *mut SavedState) });
-        *slot = std::ptr::null_mut();
-        Ok(fmi2OK)
+    let api = "fmi2FreeFMUstate";
+    // SAFETY: FMUstate is NULL or a writable state pointer (FMI contract).
+    guard(c, api, |inst| unsafe {
+        component::free_state(inst, FMUstate, api)
     })
-}
-
-/// The serialized form of a state (see [`STATE_FORMAT`]).
-fn serialized(st: &SavedState) -> Vec<u8> {
-    let len = STATE_HEAD + st.guid.len() + st.bytes.len() + 4;
-    let mut out = Vec::with_capacity(len);
-    out.extend_from_slice(&STATE_MAGIC.to_le_bytes());
-    out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
-    out.extend_from_slice(&(len as u64).to_le_bytes());
-    out.extend_from_slice(&(st.guid.len() as u32).to_le_bytes());
-    out.extend_from_slice(st.guid.as_bytes());
-    out.extend_from_slice(&st.bytes);
-    let crc = crc32fast::hash(&out);
-    out.extend_from_slice(&crc.to_le_bytes());
-    out
-}
-
-/// The body of a serialized state of the model with `guid`, after checking its header, its
-/// exact length and its CRC-32. The body itself is then parsed and checked by the instance.
-fn serialized_body<'a>(data: &'a [u8], guid: &str) -> Result<&'a [u8], String> {
-    let head = STATE_HEAD + guid.len();
-    let not_ours =
-        || format!("the data is not a serialized state of this model (format {STATE_FORMAT})");
-    if data.len() < head + 4
-        || data[0..8] != STATE_MAGIC.to_le_bytes()
-        || data[8..12] != STATE_FORMAT.to_le_bytes()
-        || data[20..24] != (guid.len() as u32).to_le_bytes()
-        || &data[24..head] != guid.as_bytes()
-    {
-        return Err(not_ours());
-    }
-    let declared = u64::from_le_bytes(data[12..20].try_into().expect("8 bytes"));
-    if declared != data.len() as u64 {
-        return Err(format!(
-            "the serialized state is corrupt: {} bytes, but its header says {declared}",
-            data.len()
-        ));
-    }
-    let (signed, crc) = data.split_at(data.len() - 4);
-    if crc32fast::hash(signed).to_le_bytes() != crc {
-        return Err("the serialized state is corrupt (CRC-32 mismatch)".into());
-    }
-    Ok(&signed[head..])
 }
 
 #[no_mangle]
@@ -529,15 +269,10 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard(c, "fmi2SerializedFMUstateSize", |inst| {
-        let st = state_ref(FMUstate, inst.guid())
-            .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
-        if size.is_null() {
-            return Err("fmi2SerializedFMUstateSize: size is NULL".into());
-        }
-        // SAFETY: `size` is a non-NULL writable size_t.
-        unsafe { *size = serialized(st).len() };
-        Ok(fmi2OK)
+    let api = "fmi2SerializedFMUstateSize";
+    // SAFETY: `size` is NULL or writable (FMI contract).
+    guard(c, api, |inst| unsafe {
+        component::serialized_size(inst, FMUstate, size, api)
     })
 }
 
@@ -548,20 +283,11 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard(c, "fmi2SerializeFMUstate", |inst| {
-        let st =
-            state_ref(FMUstate, inst.guid()).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
-        let data = serialized(st);
-        if size < data.len() {
-            return Err(format!(
-                "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed",
-                data.len()
-            ));
-        }
-        // SAFETY: the buffer holds `size` >= data.len() bytes (FMI contract).
-        let out = unsafe { slice_mut(serializedState as *mut u8, data.len(), "serializedState")? };
-        out.copy_from_slice(&data);
-        Ok(fmi2OK)
+    let api = "fmi2SerializeFMUstate";
+    let buf = serializedState as *mut u8;
+    // SAFETY: the buffer holds `size` writable bytes (FMI contract).
+    guard(c, api, |inst| unsafe {
+        component::serialize(inst, FMUstate, buf, size, api)
     })
 }
 
@@ -572,25 +298,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, "fmi2DeSerializeFMUstate", |inst| {
-        let api = "fmi2DeSerializeFMUstate";
-        // SAFETY: the buffer holds `size` bytes (FMI contract).
-        let data = unsafe { slice(serializedState as *const u8, size, "serializedState")? };
-        if FMUstate.is_null() {
-            return Err(format!("{api}: FMUstate is NULL"));
-        }
-        let guid = inst.guid();
-        let body = serialized_body(data, guid).map_err(|e| format!("{api}: {e}"))?;
-        inst.check_state(body).map_err(|e| format!("{api}: {e}"))?;
-        let st = Box::new(SavedState {
-            magic: STATE_MAGIC,
-            guid,
-            bytes: body.to_vec(),
-        });
-        // SAFETY: FMUstate points to a writable fmi2FMUstate (checked non-NULL above). Its old
-        // value is not read: the standard does not require the master to initialise it.
-        unsafe { FMUstate.write(Box::into_raw(st) as fmi2FMUstate) };
-        Ok(fmi2OK)
+    let api = "fmi2DeSerializeFMUstate";
+    let data = serializedState as *const u8;
+    // SAFETY: the buffer holds `size` bytes and FMUstate is NULL or writable (FMI contract).
+    guard(c, api, |inst| unsafe {
+        component::deserialize(inst, data, size, FMUstate, api)
     })
 }
 

@@ -2,10 +2,10 @@
 //! the call to the instance ([`super::exchange::MeInstance`]) under [`guard`], like every
 //! other export.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
-use super::carray::{In, Out};
 use super::exports::guard;
 use super::exports_status::discard;
 use super::types::*;
+use crate::fmu::carray::{In, Out};
 
 fn ok(r: Result<(), String>) -> Result<fmi2Status, String> {
     r.map(|_| fmi2OK)

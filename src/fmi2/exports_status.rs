@@ -2,9 +2,9 @@
 //! fmi2Discard helper the Model Exchange exports share, under [`guard`] like every export.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 use super::exports::guard;
-use super::instance::{FmuInstance, Interface, Phase};
-use super::logger::Category;
 use super::types::*;
+use crate::fmu::instance::{FmuInstance, Interface, Phase};
+use crate::fmu::logger::Category;
 
 fn status_query(inst: &mut dyn FmuInstance, api: &str) -> Result<(), String> {
     if inst.interface() == Interface::ModelExchange {

@@ -1,16 +1,9 @@
-//! FMI 2.0 layer (Co-Simulation and Model Exchange), written once for all models: exported C functions, the
-//! instance state machine, value-reference dispatch, the logger, FMU-state
-//! get/set/serialize, and the modelDescription writer.
-pub mod carray;
-mod checks;
-pub mod exchange;
+//! FMI 2.0 layer (Co-Simulation and Model Exchange): the exported `fmi2*` C functions, the
+//! FMI 2.0 C types, names and logger callback, and the modelDescription writer. The instance
+//! logic they call is the shared one of [`crate::fmu`].
+pub mod callbacks;
 pub mod exports;
 pub mod exports_me;
 pub mod exports_status;
-pub mod instance;
-pub mod logger;
 pub mod model_description;
-pub mod registry;
-pub mod resources;
-mod state;
 pub mod types;

@@ -1,7 +1,8 @@
 //! Writes `modelDescription.xml` from a model's variable table. The committed files in
 //! `modelDescription/` are written by `cargo run --bin write-model-descriptions`, and a test
 //! (`tests/model_description.rs`) parses them with quick-xml and checks them against the table.
-use super::logger::CATEGORIES;
+use crate::fmu::logger::CATEGORIES;
+use crate::fmu::registry::{visit, Visit};
 use crate::models::{Causality, Kind, Model, Variability};
 use quick_xml::escape::escape;
 use std::fmt::Write;
@@ -337,8 +338,13 @@ pub fn variability(v: Variability) -> &'static str {
 
 /// modelDescription of every model, by name.
 pub fn all() -> Vec<(&'static str, String)> {
-    super::registry::MODELS
-        .iter()
-        .map(|e| (e.name, (e.xml)()))
-        .collect()
+    struct All(Vec<(&'static str, String)>);
+    impl Visit for All {
+        fn model<M: Model>(&mut self) {
+            self.0.push((M::NAME, model_description::<M>()));
+        }
+    }
+    let mut all = All(Vec::new());
+    visit(&mut all);
+    all.0
 }

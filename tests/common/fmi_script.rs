@@ -19,8 +19,8 @@
 #![allow(dead_code)]
 use gearfmu::fmi2::exports::*;
 use gearfmu::fmi2::exports_me::*;
-use gearfmu::fmi2::registry::MODELS;
 use gearfmu::fmi2::types::*;
+use gearfmu::fmu::registry::MODELS;
 use std::ffi::CString;
 
 /// Numbers worth trying: boundaries of the ranges the models check, and the exact values
@@ -163,10 +163,9 @@ struct Slot {
 fn me_sizes(model: usize) -> (usize, usize) {
     static SIZES: std::sync::OnceLock<Vec<(usize, usize)>> = std::sync::OnceLock::new();
     SIZES.get_or_init(|| {
-        MODELS
-            .iter()
-            .map(|m| {
-                let xml = (m.xml)();
+        gearfmu::fmi2::model_description::all()
+            .into_iter()
+            .map(|(_, xml)| {
                 let nz = xml
                     .split_once("numberOfEventIndicators=\"")
                     .and_then(|(_, r)| r.split('"').next()?.parse().ok())

@@ -1,6 +1,13 @@
-//! The FMI logger: a copy of the master's callback struct plus the enabled log categories.
-use super::types::*;
-use std::ffi::CString;
+//! The FMI logger: the master's callback (behind [`LogSink`], which each FMI layer implements
+//! for its standard's callback) plus the enabled log categories.
+use super::status::*;
+use std::ffi::{CStr, CString};
+
+/// Where the messages of an instance go: the master's logger callback of one FMI standard.
+pub trait LogSink {
+    /// Sends one message. `message` is plain text: no printf conversion directives.
+    fn emit(&self, instance_name: &CStr, status: Status, category: &CStr, message: &CStr);
+}
 
 /// Log categories declared in every modelDescription.
 pub const CATEGORIES: [(&str, &str); 4] = [
@@ -25,7 +32,7 @@ pub enum Category {
 }
 
 pub struct Logger {
-    callbacks: fmi2CallbackFunctions,
+    sink: Box<dyn LogSink>,
     instance_name: CString,
     logging_on: bool,
     enabled: [bool; 4],
@@ -39,10 +46,10 @@ pub struct Logger {
 pub const CALL_LOG_ENV: &str = "GEARFMU_CALL_LOG";
 
 impl Logger {
-    pub fn new(callbacks: fmi2CallbackFunctions, instance_name: &str, logging_on: bool) -> Self {
+    pub fn new(sink: Box<dyn LogSink>, instance_name: &str, logging_on: bool) -> Self {
         let clean: String = instance_name.chars().filter(|&c| c != '\0').collect();
         Logger {
-            callbacks,
+            sink,
             instance_name: CString::new(clean).unwrap_or_default(),
             logging_on,
             // loggingOn switches on all categories but the per-call trace logAll, which a
@@ -59,7 +66,7 @@ impl Logger {
     }
 
     /// Appends one call to the call trace, if there is one.
-    pub fn trace(&mut self, api: &str, status: fmi2Status) {
+    pub fn trace(&mut self, api: &str, status: Status) {
         if let Some(f) = self.trace.as_mut() {
             use std::io::Write;
             let name = self.instance_name.to_string_lossy();
@@ -95,30 +102,16 @@ impl Logger {
     }
 
     /// Sends a message. The reason of a warning, discard or error is always sent (a master that
-    /// switched logging off still learns why a call did not return fmi2OK); other messages
+    /// switched logging off still learns why a call did not return OK); other messages
     /// only when their category is enabled.
-    pub fn log(&self, status: fmi2Status, cat: Category, msg: &str) {
-        let forced = cat == Category::Error || status >= fmi2Warning;
+    pub fn log(&self, status: Status, cat: Category, msg: &str) {
+        let forced = cat == Category::Error || status >= WARNING;
         if !(forced || self.enabled(cat)) {
             return;
         }
-        let Some(f) = self.callbacks.logger else {
-            return;
-        };
         let cat_name = CString::new(CATEGORIES[cat as usize].0).unwrap_or_default();
-        // The message is passed as the format string with '%' escaped, so it reads right both
-        // in loggers that format (printf) and in loggers that print the format as is.
-        let text = CString::new(msg.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
-        // SAFETY: `f` is the master's logger; every pointer passed is a valid NUL-terminated
-        // string that outlives the call, and the format has no conversion directives.
-        unsafe {
-            f(
-                self.callbacks.componentEnvironment,
-                self.instance_name.as_ptr(),
-                status,
-                cat_name.as_ptr(),
-                text.as_ptr(),
-            )
-        }
+        let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+        self.sink
+            .emit(&self.instance_name, status, &cat_name, &text);
     }
 }

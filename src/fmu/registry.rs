@@ -1,9 +1,10 @@
-//! The models this shared library serves, chosen by GUID in `fmi2Instantiate`.
+//! The models this shared library serves, chosen by GUID (instantiation token) when an
+//! instance is made.
 //! Adding an FMU: its model file, one line in [`MODELS`], and its XML
 //! (`cargo run --bin write-model-descriptions`).
 use super::instance::{FmuInstance, Instance, Interface};
 use super::logger::Logger;
-use super::model_description::model_description;
+use super::names::Names;
 use crate::models::drivetrain::Drivetrain;
 use crate::models::gear_stage::GearStage;
 use crate::models::induction_motor::InductionMotor;
@@ -15,8 +16,8 @@ use crate::models::{Model, Variable};
 pub struct Entry {
     pub name: &'static str,
     pub guid: &'static str,
-    pub make: fn(Logger, Option<std::path::PathBuf>, Interface) -> Box<dyn FmuInstance>,
-    pub xml: fn() -> String,
+    pub make:
+        fn(Logger, Option<std::path::PathBuf>, Interface, &'static Names) -> Box<dyn FmuInstance>,
     pub variables: fn() -> &'static [Variable],
 }
 
@@ -25,20 +26,20 @@ const fn entry<M: Model>() -> Entry {
         logger: Logger,
         resources: Option<std::path::PathBuf>,
         interface: Interface,
+        names: &'static Names,
     ) -> Box<dyn FmuInstance> {
-        Box::new(Instance::<M>::new(logger, resources, interface))
+        Box::new(Instance::<M>::new(logger, resources, interface, names))
     }
     Entry {
         name: M::NAME,
         guid: M::GUID,
         make: make::<M>,
-        xml: model_description::<M>,
         variables: M::variables,
     }
 }
 
 /// Code generic over the model, run for every model by [`visit`] (the FMI 3.0 layer builds
-/// its variable tables and modelDescriptions with it).
+/// its variable tables and both layers their modelDescriptions with it).
 pub trait Visit {
     fn model<M: Model>(&mut self);
 }
@@ -65,9 +66,10 @@ pub fn instantiate(
     logger: Logger,
     resources: Option<std::path::PathBuf>,
     interface: Interface,
+    names: &'static Names,
 ) -> Result<Box<dyn FmuInstance>, Logger> {
     match MODELS.iter().find(|e| e.guid == guid) {
-        Some(e) => Ok((e.make)(logger, resources, interface)),
+        Some(e) => Ok((e.make)(logger, resources, interface, names)),
         None => Err(logger),
     }
 }

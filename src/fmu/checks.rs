@@ -114,10 +114,11 @@ pub(super) fn check_input_ranges<M: Model>(inputs: &[InputSignal], t0: f64, t1: 
 mod tests {
     //! The guards on a probe model whose outputs overflow for admissible values: `y = 1e10 p
     //! + x` with `x' = 1e300 u`, and `z = 1e10 u` (direct feedthrough).
-    use crate::fmi2::carray::{In, Out};
-    use crate::fmi2::instance::{FmuInstance, Instance};
-    use crate::fmi2::logger::Logger;
+    use crate::fmi2::callbacks::{Fmi2Sink, NAMES};
     use crate::fmi2::types::fmi2CallbackFunctions;
+    use crate::fmu::carray::{In, Out};
+    use crate::fmu::instance::{FmuInstance, Instance};
+    use crate::fmu::logger::Logger;
     use crate::models::ranges::Range;
     use crate::models::table::{input, join, output, parameter, within};
     use crate::models::{InputSignal, Kind, Model, ModelError, StepEnd, Variable};
@@ -193,9 +194,10 @@ mod tests {
             componentEnvironment: std::ptr::null_mut(),
         };
         let mut i = Instance::<Probe>::new(
-            Logger::new(cb, "probe", false),
+            Logger::new(Box::new(Fmi2Sink(cb)), "probe", false),
             None,
-            crate::fmi2::instance::Interface::CoSimulation,
+            crate::fmu::instance::Interface::CoSimulation,
+            &NAMES,
         );
         i.setup_experiment(None, 0.0, None).unwrap();
         i.enter_initialization_mode().unwrap();
@@ -222,7 +224,7 @@ mod tests {
             e.contains("parameter 'p' = 1e300 makes the output 'y' inf (not finite)"),
             "{e}"
         );
-        // Read in initialization mode, the output is refused too: never inf with fmi2OK.
+        // Read in initialization mode, the output is refused too: never inf with OK.
         let e = get(&mut i, 3).unwrap_err();
         assert!(e.contains("output 'y' is inf"), "{e}");
         // The default is fine.

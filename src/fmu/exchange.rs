@@ -8,14 +8,14 @@
 //! continuous-time mode, where the master's solver calls `fmi2SetTime`,
 //! `fmi2SetContinuousStates`, `fmi2GetDerivatives`, `fmi2GetEventIndicators` and
 //! `fmi2CompletedIntegratorStep`, and `fmi2EnterEventMode` back to event mode. Any other
-//! call gets `fmi2Error` naming the state.
+//! call gets `ERROR` naming the state.
 //!
 //! Value references: the model's variables, then its continuous states `state.<name>` and
 //! their derivatives `der(state.<name>)` (causality local, written to the modelDescription
 //! for both interfaces and readable in both).
 use super::carray::{In, Out};
 use super::instance::{CallResult, Instance, Interface, Phase, READABLE};
-use super::types::*;
+use super::status::*;
 use crate::models::exchange::{column, Exchange};
 use crate::models::{Causality, InputSignal, Kind, Model};
 
@@ -39,7 +39,7 @@ pub trait MeInstance {
     fn set_continuous_states(&mut self, x: In<f64>) -> CallResult;
     fn get_continuous_states(&mut self, x: Out<f64>) -> CallResult;
     fn get_nominals(&mut self, x: Out<f64>) -> CallResult;
-    /// `Ok(None)`, or `Ok(Some(message))` for fmi2Discard: states the model cannot evaluate.
+    /// `Ok(None)`, or `Ok(Some(message))` for DISCARD: states the model cannot evaluate.
     fn get_derivatives(&mut self, dx: Out<f64>) -> Result<Option<String>, String>;
     fn get_event_indicators(&mut self, z: Out<f64>) -> Result<Option<String>, String>;
     fn enter_event_mode(&mut self) -> CallResult;
@@ -73,17 +73,12 @@ pub fn state_variable_name<M: Model>(vr: u32) -> Option<String> {
 
 /// At `fmi2ExitInitializationMode` in Model Exchange: the model's configuration must be an
 /// ODE with events; the model takes the inputs over.
-pub(super) fn enter<M: Model>(m: &mut M, inputs: &[InputSignal]) -> CallResult {
-    let ex = m.exchange_mut().ok_or_else(|| {
-        format!(
-            "fmi2ExitInitializationMode: {} has no Model Exchange interface",
-            M::NAME
-        )
-    })?;
+pub(super) fn enter<M: Model>(m: &mut M, inputs: &[InputSignal], api: &str) -> CallResult {
+    let ex = m
+        .exchange_mut()
+        .ok_or_else(|| format!("{api}: {} has no Model Exchange interface", M::NAME))?;
     if let Some(e) = ex.refusal() {
-        return Err(format!(
-            "fmi2ExitInitializationMode: not available in Model Exchange: {e}"
-        ));
+        return Err(format!("{api}: not available in Model Exchange: {e}"));
     }
     ex.take_inputs(inputs);
     Ok(())
@@ -255,7 +250,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn set_time(&mut self, t: f64) -> CallResult {
-        let api = "fmi2SetTime";
+        let api = self.names.set_time;
         self.model_exchange_only(api)?;
         self.require(&[Phase::EventMode, Phase::ContinuousTimeMode], api)?;
         if !(t.is_finite() && t.abs() <= crate::models::ranges::MAX_ABS_TIME) {
@@ -284,7 +279,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn set_continuous_states(&mut self, x: In<f64>) -> CallResult {
-        let api = "fmi2SetContinuousStates";
+        let api = self.names.set_continuous_states;
         self.model_exchange_only(api)?;
         self.require(&[Phase::ContinuousTimeMode], api)?;
         Self::check_count(api, "nx", x.len(), Self::nx())?;
@@ -302,7 +297,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn get_continuous_states(&mut self, mut x: Out<f64>) -> CallResult {
-        let api = "fmi2GetContinuousStates";
+        let api = self.names.get_continuous_states;
         self.model_exchange_only(api)?;
         self.require(READABLE, api)?;
         Self::check_count(api, "nx", x.len(), Self::nx())?;
@@ -318,7 +313,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn get_nominals(&mut self, mut x: Out<f64>) -> CallResult {
-        let api = "fmi2GetNominalsOfContinuousStates";
+        let api = self.names.get_nominals;
         self.model_exchange_only(api)?;
         Self::check_count(api, "nx", x.len(), Self::nx())?;
         let mut v: Vec<f64> = M::me_states().iter().map(|s| s.nominal).collect();
@@ -335,7 +330,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn get_derivatives(&mut self, mut dx: Out<f64>) -> Result<Option<String>, String> {
-        let api = "fmi2GetDerivatives";
+        let api = self.names.get_derivatives;
         self.model_exchange_only(api)?;
         self.require(READABLE, api)?;
         Self::check_count(api, "nx", dx.len(), Self::nx())?;
@@ -355,7 +350,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn get_event_indicators(&mut self, mut z: Out<f64>) -> Result<Option<String>, String> {
-        let api = "fmi2GetEventIndicators";
+        let api = self.names.get_event_indicators;
         self.model_exchange_only(api)?;
         self.require(READABLE, api)?;
         let nz = M::me_indicator_count();
@@ -379,7 +374,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn enter_event_mode(&mut self) -> CallResult {
-        let api = "fmi2EnterEventMode";
+        let api = self.names.enter_event_mode;
         self.model_exchange_only(api)?;
         self.require(&[Phase::EventMode, Phase::ContinuousTimeMode], api)?;
         self.core.phase = Phase::EventMode;
@@ -387,7 +382,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn new_discrete_states(&mut self) -> Result<Event, String> {
-        let api = "fmi2NewDiscreteStates";
+        let api = self.names.new_discrete_states;
         self.model_exchange_only(api)?;
         self.require(&[Phase::EventMode], api)?;
         self.me_sync(false);
@@ -400,7 +395,7 @@ impl<M: Model> MeInstance for Instance<M> {
         if up.discrete_changed && self.logger.enabled(super::logger::Category::Events) {
             if let Some(msg) = self.core.model.as_ref().and_then(|m| m.event_report()) {
                 self.logger.log(
-                    fmi2OK,
+                    OK,
                     super::logger::Category::Events,
                     &format!("event at t = {t}: {msg}"),
                 );
@@ -413,7 +408,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn enter_continuous_time_mode(&mut self) -> CallResult {
-        let api = "fmi2EnterContinuousTimeMode";
+        let api = self.names.enter_continuous_time_mode;
         self.model_exchange_only(api)?;
         self.require(&[Phase::EventMode], api)?;
         self.core.phase = Phase::ContinuousTimeMode;
@@ -421,7 +416,7 @@ impl<M: Model> MeInstance for Instance<M> {
     }
 
     fn completed_integrator_step(&mut self) -> CallResult {
-        let api = "fmi2CompletedIntegratorStep";
+        let api = self.names.completed_integrator_step;
         self.model_exchange_only(api)?;
         self.require(&[Phase::ContinuousTimeMode], api)
     }
@@ -435,7 +430,7 @@ impl<M: Model> MeInstance for Instance<M> {
         seed: In<f64>,
         mut out: Out<f64>,
     ) -> CallResult {
-        let api = "fmi2GetDirectionalDerivative";
+        let api = self.names.get_directional_derivative;
         self.model_exchange_only(api)?;
         self.require(READABLE, api)?;
         let limit = M::variables().len() + 2 * Self::nx();

@@ -1,7 +1,7 @@
 //! The instance state machine and value-reference dispatch, generic over [`Model`].
 //!
 //! States follow the FMI 2.0 Co-Simulation state machine. A call that is not allowed in the
-//! current state, or a rejected value, returns `fmi2Error`, logs why and puts the instance
+//! current state, or a rejected value, returns `ERROR`, logs why and puts the instance
 //! into the error state (from there: get, `fmi2Reset`, `fmi2SetFMUstate`, free).
 //!
 //! Time: the instance keeps the *local* time, seconds since `startTime`, and gives models
@@ -11,8 +11,9 @@
 use super::carray::{In, Out};
 use super::checks::{check_input_ranges, culprit, non_finite_output};
 use super::logger::{Category, Logger};
+use super::names::Names;
 use super::state::{c_strings, fresh_core, parse_state, Core};
-use super::types::*;
+use super::status::*;
 use crate::models::ranges::MAX_ABS_TIME;
 use crate::models::{Causality, InputSignal, Kind, Model, StepEnd, Variability};
 use serde::{Deserialize, Serialize};
@@ -101,9 +102,9 @@ pub trait FmuInstance: super::exchange::MeInstance {
     fn set_input_derivatives(&mut self, vr: In<u32>, order: In<i32>, values: In<f64>)
         -> CallResult;
     fn get_output_derivatives(&self, vr: In<u32>, order: In<i32>, out: Out<f64>) -> CallResult;
-    /// `fmi2DoStep`: `Ok(fmi2OK)`, or `Ok(fmi2Discard)` with the message to log when the
+    /// `fmi2DoStep`: `Ok(OK)`, or `Ok(DISCARD)` with the message to log when the
     /// model stopped early (the time is then the last successful one).
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(fmi2Status, Option<String>), String>;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(Status, Option<String>), String>;
     /// Absolute time of the instance (`startTime` + local time).
     fn time(&self) -> f64;
     fn save_state(&self) -> Vec<u8>;
@@ -114,6 +115,8 @@ pub trait FmuInstance: super::exchange::MeInstance {
 
 pub struct Instance<M: Model> {
     pub(super) logger: Logger,
+    /// The function names of the instance's FMI standard, for its messages.
+    pub(super) names: &'static Names,
     pub(super) core: Core<M>,
     pub(super) interface: Interface,
     /// Model Exchange: what the master changed since the model last took it in (the inputs
@@ -147,6 +150,7 @@ impl<M: Model> Instance<M> {
         logger: Logger,
         resources: Option<std::path::PathBuf>,
         interface: Interface,
+        names: &'static Names,
     ) -> Self {
         let core = fresh_core::<M>();
         let string_c = c_strings(&core.strings);
@@ -162,6 +166,7 @@ impl<M: Model> Instance<M> {
             .collect();
         Instance {
             logger,
+            names,
             core,
             interface,
             me_stale: Default::default(),
@@ -310,7 +315,7 @@ impl<M: Model> Instance<M> {
         for i in 0..vr.len() {
             let r = vr.get(i);
             if let Some(name) = super::exchange::state_variable_name::<M>(r) {
-                return Err(format!("{api}: '{name}' is a continuous state or its derivative (causality local): Model Exchange sets the states by fmi2SetContinuousStates"));
+                return Err(format!("{api}: '{name}' is a continuous state or its derivative (causality local): Model Exchange sets the states by {}", self.names.set_continuous_states));
             }
             let v = self.var(r)?;
             Self::check_kind(v, kinds, api)?;
@@ -333,7 +338,7 @@ impl<M: Model> Instance<M> {
                         return Err(format!("{api}: '{}' is a fixed parameter and cannot be set after initialization", v.name));
                     }
                     if self.core.phase == Phase::ContinuousTimeMode {
-                        return Err(format!("{api}: '{}' is a tunable parameter: it may change in event mode only (fmi2EnterEventMode first), not in continuous-time mode", v.name));
+                        return Err(format!("{api}: '{}' is a tunable parameter: it may change in event mode only ({} first), not in continuous-time mode", self.names.enter_event_mode, v.name));
                     }
                     if let Some(why) = v.refusal(x) {
                         return Err(format!("{api}: {why}"));
@@ -411,24 +416,23 @@ impl<M: Model> FmuInstance for Instance<M> {
         start: f64,
         stop: Option<f64>,
     ) -> CallResult {
-        self.require(&[Phase::Instantiated], "fmi2SetupExperiment")?;
+        let api = self.names.setup_experiment;
+        self.require(&[Phase::Instantiated], api)?;
         if !(start.is_finite() && start.abs() <= MAX_ABS_TIME) {
             return Err(format!(
-                "fmi2SetupExperiment: startTime must be in [-{MAX_ABS_TIME:e}, {MAX_ABS_TIME:e}] s (beyond, the absolute time cannot resolve steps of 2 microseconds), got {start}"
+                "{api}: startTime must be in [-{MAX_ABS_TIME:e}, {MAX_ABS_TIME:e}] s (beyond, the absolute time cannot resolve steps of 2 microseconds), got {start}"
             ));
         }
         if let Some(s) = stop {
             if !(s.is_finite() && s >= start && s <= MAX_ABS_TIME) {
                 return Err(format!(
-                    "fmi2SetupExperiment: stopTime must be >= startTime and <= {MAX_ABS_TIME:e} s, got {s}"
+                    "{api}: stopTime must be >= startTime and <= {MAX_ABS_TIME:e} s, got {s}"
                 ));
             }
         }
         if let Some(t) = tolerance {
             if !(t.is_finite() && t > 0.0 && t < 1.0) {
-                return Err(format!(
-                    "fmi2SetupExperiment: tolerance must be in (0, 1), got {t}"
-                ));
+                return Err(format!("{api}: tolerance must be in (0, 1), got {t}"));
             }
         }
         let c = &mut self.core;
@@ -437,13 +441,14 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn enter_initialization_mode(&mut self) -> CallResult {
-        self.require(&[Phase::Instantiated], "fmi2EnterInitializationMode")?;
+        self.require(&[Phase::Instantiated], self.names.enter_initialization_mode)?;
         self.core.phase = Phase::InitializationMode;
         Ok(())
     }
 
     fn exit_initialization_mode(&mut self) -> CallResult {
-        self.require(&[Phase::InitializationMode], "fmi2ExitInitializationMode")?;
+        let api = self.names.exit_initialization_mode;
+        self.require(&[Phase::InitializationMode], api)?;
         let c = &mut self.core;
         let m = M::initialize_with_strings(
             &c.values,
@@ -453,7 +458,7 @@ impl<M: Model> FmuInstance for Instance<M> {
             0.0,
             c.tolerance,
         )
-        .map_err(|e| format!("fmi2ExitInitializationMode: invalid parameter {e}"))?;
+        .map_err(|e| format!("{api}: invalid parameter {e}"))?;
         if let Some((out, x)) = non_finite_output(&m, &c.inputs) {
             let cause = culprit::<M>(
                 &c.values,
@@ -462,16 +467,18 @@ impl<M: Model> FmuInstance for Instance<M> {
                 &c.inputs,
                 c.tolerance,
             );
-            return Err(format!("fmi2ExitInitializationMode: {cause} makes the output '{out}' {x} (not finite): refused"));
+            return Err(format!(
+                "{api}: {cause} makes the output '{out}' {x} (not finite): refused"
+            ));
         }
         let mut m = m;
         if self.interface == Interface::ModelExchange {
-            super::exchange::enter(&mut m, &c.inputs)?;
+            super::exchange::enter(&mut m, &c.inputs, api)?;
         } else if let (Some((h, var)), Some(stop)) = (m.step_limit(), c.stop_time) {
             let horizon = stop - c.start_time;
             let resolution = 4.0 * f64::EPSILON * horizon;
             if h <= resolution {
-                return Err(format!("fmi2ExitInitializationMode: invalid parameter {var}: {h:e} s is below the time resolution {resolution:.3e} s of the experiment (4 ulps of the {horizon} s from startTime to stopTime)"));
+                return Err(format!("{api}: invalid parameter {var}: {h:e} s is below the time resolution {resolution:.3e} s of the experiment (4 ulps of the {horizon} s from startTime to stopTime)"));
             }
         }
         let report = m.initialization_report();
@@ -484,7 +491,7 @@ impl<M: Model> FmuInstance for Instance<M> {
         if let Some(msg) = report {
             if self.logger.enabled(Category::Events) {
                 self.logger
-                    .log(fmi2OK, Category::Events, &format!("initialization: {msg}"));
+                    .log(OK, Category::Events, &format!("initialization: {msg}"));
             }
         }
         Ok(())
@@ -493,7 +500,7 @@ impl<M: Model> FmuInstance for Instance<M> {
     fn terminate(&mut self) -> CallResult {
         self.require(
             &[Phase::StepMode, Phase::EventMode, Phase::ContinuousTimeMode],
-            "fmi2Terminate",
+            self.names.terminate,
         )?;
         self.core.phase = Phase::Terminated;
         Ok(())
@@ -510,7 +517,7 @@ impl<M: Model> FmuInstance for Instance<M> {
                 Phase::Terminated,
                 Phase::Error,
             ],
-            "fmi2Reset",
+            self.names.reset,
         )?;
         self.core = fresh_core::<M>();
         self.string_c = c_strings(&self.core.strings);
@@ -521,7 +528,7 @@ impl<M: Model> FmuInstance for Instance<M> {
     fn get_real(&mut self, vr: In<u32>, mut out: Out<f64>) -> CallResult {
         self.me_sync(true);
         check_lengths(vr.len(), out.len())?;
-        self.get_values(vr, |i, x| out.set(i, x), &[Kind::Real], "fmi2GetReal")
+        self.get_values(vr, |i, x| out.set(i, x), &[Kind::Real], self.names.get_real)
     }
 
     fn get_integer(&mut self, vr: In<u32>, mut out: Out<i32>) -> CallResult {
@@ -531,7 +538,7 @@ impl<M: Model> FmuInstance for Instance<M> {
             vr,
             |i, x| out.set(i, x as i32),
             &[Kind::Integer],
-            "fmi2GetInteger",
+            self.names.get_integer,
         )
     }
 
@@ -539,12 +546,12 @@ impl<M: Model> FmuInstance for Instance<M> {
         self.me_sync(true);
         check_lengths(vr.len(), out.len())?;
         let put = |i, x: f64| out.set(i, (x != 0.0) as i32);
-        self.get_values(vr, put, &[Kind::Boolean], "fmi2GetBoolean")
+        self.get_values(vr, put, &[Kind::Boolean], self.names.get_boolean)
     }
 
     fn set_real(&mut self, vr: In<u32>, values: In<f64>) -> CallResult {
         check_lengths(vr.len(), values.len())?;
-        self.set_values(vr, |i| values.get(i), &[Kind::Real], "fmi2SetReal")
+        self.set_values(vr, |i| values.get(i), &[Kind::Real], self.names.set_real)
     }
 
     fn set_integer(&mut self, vr: In<u32>, values: In<i32>) -> CallResult {
@@ -553,18 +560,18 @@ impl<M: Model> FmuInstance for Instance<M> {
             vr,
             |i| values.get(i) as f64,
             &[Kind::Integer],
-            "fmi2SetInteger",
+            self.names.set_integer,
         )
     }
 
     fn set_boolean(&mut self, vr: In<u32>, values: In<i32>) -> CallResult {
         check_lengths(vr.len(), values.len())?;
         let value = |i| (values.get(i) != 0) as i32 as f64;
-        self.set_values(vr, value, &[Kind::Boolean], "fmi2SetBoolean")
+        self.set_values(vr, value, &[Kind::Boolean], self.names.set_boolean)
     }
 
     fn get_string(&self, vr: In<u32>, mut out: Out<*const std::os::raw::c_char>) -> CallResult {
-        let api = "fmi2GetString";
+        let api = self.names.get_string;
         self.require(READABLE, api)?;
         check_lengths(vr.len(), out.len())?;
         for i in 0..vr.len() {
@@ -577,7 +584,7 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn set_string(&mut self, vr: In<u32>, value: &dyn Fn(usize) -> Option<String>) -> CallResult {
-        let api = "fmi2SetString";
+        let api = self.names.set_string;
         self.require(WRITABLE, api)?;
         for i in 0..vr.len() {
             let r = vr.get(i);
@@ -604,7 +611,7 @@ impl<M: Model> FmuInstance for Instance<M> {
         order: In<i32>,
         values: In<f64>,
     ) -> CallResult {
-        let api = "fmi2SetRealInputDerivatives";
+        let api = self.names.set_input_derivatives;
         self.co_simulation_only(api)?;
         self.require(WRITABLE, api)?;
         check_lengths(vr.len(), order.len())?;
@@ -642,7 +649,7 @@ impl<M: Model> FmuInstance for Instance<M> {
     }
 
     fn get_output_derivatives(&self, vr: In<u32>, order: In<i32>, mut out: Out<f64>) -> CallResult {
-        let api = "fmi2GetRealOutputDerivatives";
+        let api = self.names.get_output_derivatives;
         self.co_simulation_only(api)?;
         self.require(&[Phase::StepMode, Phase::Terminated, Phase::Error], api)?;
         check_lengths(vr.len(), order.len())?;
@@ -668,12 +675,14 @@ impl<M: Model> FmuInstance for Instance<M> {
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(fmi2Status, Option<String>), String> {
-        self.co_simulation_only("fmi2DoStep")?;
-        self.require(&[Phase::StepMode], "fmi2DoStep")?;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(Status, Option<String>), String> {
+        let api = self.names.do_step;
+        let lst = self.names.last_successful_time;
+        self.co_simulation_only(api)?;
+        self.require(&[Phase::StepMode], api)?;
         let c = &mut self.core;
         if !t.is_finite() || !h.is_finite() || h < 0.0 {
-            return Err(format!("fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step >= 0"));
+            return Err(format!("{api}: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step >= 0"));
         }
         let now = c.start_time + c.time;
         // The master's times carry its own rounding: a few ulps of the absolute time plus a
@@ -681,43 +690,43 @@ impl<M: Model> FmuInstance for Instance<M> {
         let slack = 8.0 * f64::EPSILON * now.abs() + 1e-9 * c.time.max(1e-3);
         if (t - now).abs() > slack {
             return Err(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU time {now}"
+                "{api}: currentCommunicationPoint = {t} does not match the FMU time {now}"
             ));
         }
         if let Some(stop) = c.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {
                 return Err(format!(
-                    "fmi2DoStep: step to {} passes the stopTime {stop}",
+                    "{api}: step to {} passes the stopTime {stop}",
                     t + h
                 ));
             }
         }
         if h == 0.0 {
-            return Ok((fmi2OK, None));
+            return Ok((OK, None));
         }
         if t + h == t || c.start_time + (c.time + h) == now {
             return Err(format!(
-                "fmi2DoStep: communicationStepSize = {h:e} s is below the time resolution at t = {t} s (the end of the step rounds to its start)"
+                "{api}: communicationStepSize = {h:e} s is below the time resolution at t = {t} s (the end of the step rounds to its start)"
             ));
         }
         // The step runs from the master's communication point, in local time: `t - start` is
         // exact while t <= 2*start (Sterbenz), and otherwise as exact as the master's `t`.
         let local = t - c.start_time;
         check_input_ranges::<M>(&c.inputs, local, local + h)
-            .map_err(|e| format!("fmi2DoStep at t = {t}: {e}"))?;
+            .map_err(|e| format!("{api} at t = {t}: {e}"))?;
         let m = c.model.as_mut().expect("model exists in step mode");
         let end = m
             .do_step(&c.inputs, local, h)
-            .map_err(|e| format!("fmi2DoStep at t = {t}: {e}"))?;
+            .map_err(|e| format!("{api} at t = {t}: {e}"))?;
         if let Some((out, x)) = non_finite_output(m, &c.inputs) {
-            return Err(format!("fmi2DoStep from t = {t} by {h:e} s: the output '{out}' became {x} (not finite): the inputs or parameters are out of what the model can integrate"));
+            return Err(format!("{api} from t = {t} by {h:e} s: the output '{out}' became {x} (not finite): the inputs or parameters are out of what the model can integrate"));
         }
         let (status, note) = match end {
             StepEnd::Complete => {
                 c.time = local + h;
                 match m.take_warning() {
-                    Some(w) => (fmi2Warning, Some(format!("fmi2DoStep at t = {t}: {w}"))),
-                    None => (fmi2OK, None),
+                    Some(w) => (WARNING, Some(format!("{api} at t = {t}: {w}"))),
+                    None => (OK, None),
                 }
             }
             StepEnd::Partial { t: reached, reason } => {
@@ -725,19 +734,16 @@ impl<M: Model> FmuInstance for Instance<M> {
 
                 let abs = c.start_time + reached;
                 (
-                    fmi2Discard,
-                    Some(format!("fmi2DoStep from t = {t} by {h:e} s: discarded after t = {abs} (fmi2LastSuccessfulTime): {reason}")),
+                    DISCARD,
+                    Some(format!("{api} from t = {t} by {h:e} s: discarded after t = {abs} ({lst}): {reason}")),
                 )
             }
         };
         if self.logger.enabled(Category::Events) {
             if let Some(msg) = m.event_report() {
                 let at = c.start_time + c.time;
-                self.logger.log(
-                    fmi2OK,
-                    Category::Events,
-                    &format!("step to t = {at}: {msg}"),
-                );
+                self.logger
+                    .log(OK, Category::Events, &format!("step to t = {at}: {msg}"));
             }
         }
         Ok((status, note))
@@ -766,8 +772,7 @@ impl<M: Model> FmuInstance for Instance<M> {
             outputs: true,
         };
         self.string_c = c_strings(&self.core.strings);
-        self.logger
-            .log(fmi2OK, Category::Events, "FMU state restored");
+        self.logger.log(OK, Category::Events, "FMU state restored");
         Ok(())
     }
 
