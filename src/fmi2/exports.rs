@@ -11,6 +11,7 @@ use crate::fmu::carray::{In, Out};
 use crate::fmu::component::{self, guard_free, ok, string};
 use crate::fmu::instance::{FmuInstance, Interface};
 use crate::fmu::logger::{Category, Logger};
+use crate::integrator::Stop;
 // The status inquiries live in their own file; callers reach every export through this module.
 pub use super::exports_status::*;
 use std::ffi::CStr;
@@ -356,11 +357,15 @@ pub unsafe extern "C" fn fmi2DoStep(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     guard(c, "fmi2DoStep", |inst| {
-        let (status, note) = inst.do_step(currentCommunicationPoint, communicationStepSize)?;
-        if let Some(msg) = note {
-            inst.logger().log(status, Category::Warning, &msg);
+        let step = inst.do_step(
+            currentCommunicationPoint,
+            communicationStepSize,
+            Stop::Never,
+        )?;
+        if let Some(msg) = step.note {
+            inst.logger().log(step.status, Category::Warning, &msg);
         }
-        Ok(status)
+        Ok(step.status)
     })
 }
 

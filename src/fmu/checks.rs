@@ -243,7 +243,9 @@ mod tests {
         let mut i = instance();
         i.exit_initialization_mode().unwrap();
         set(&mut i, 0, 1e300).unwrap();
-        let e = i.do_step(0.0, 1.0).unwrap_err();
+        let e = i
+            .do_step(0.0, 1.0, crate::integrator::Stop::Never)
+            .unwrap_err();
         assert!(e.contains("the output 'y' became inf"), "{e}");
     }
 
@@ -258,7 +260,9 @@ mod tests {
             In::from_slice(&[1e300]),
         )
         .unwrap();
-        let e = i.do_step(0.0, 10.0).unwrap_err();
+        let e = i
+            .do_step(0.0, 10.0, crate::integrator::Stop::Never)
+            .unwrap_err();
         assert!(
             e.contains("input 'u' = 1.01") && e.contains("outside its admissible range"),
             "{e}"
@@ -272,7 +276,9 @@ mod tests {
             In::from_slice(&[3e300, -2e300]),
         )
         .unwrap();
-        let e = i.do_step(0.0, 3.0).unwrap_err();
+        let e = i
+            .do_step(0.0, 3.0, crate::integrator::Stop::Never)
+            .unwrap_err();
         assert!(
             e.contains("outside its admissible range") && e.contains("t = 1.5 s"),
             "{e}"

@@ -9,13 +9,15 @@
 //! are `startTime + local`. A start time of 1.7e9 s therefore costs no resolution inside the
 //! model; a communication step whose absolute end rounds to its start is refused.
 use super::carray::{In, Out};
-use super::checks::{check_input_ranges, culprit, non_finite_output};
+use super::checks::{culprit, non_finite_output};
 use super::logger::{Category, Logger};
 use super::names::Names;
 use super::state::{c_strings, fresh_core, parse_state, Core};
 use super::status::*;
+use super::step::Stepped;
+use crate::integrator::Stop;
 use crate::models::ranges::MAX_ABS_TIME;
-use crate::models::{Causality, InputSignal, Kind, Model, StepEnd, Variability};
+use crate::models::{Causality, InputSignal, Kind, Model, Variability};
 use serde::{Deserialize, Serialize};
 
 /// FMI 2.0 states: Co-Simulation's (`StepMode`) and Model Exchange's (`EventMode`,
@@ -29,6 +31,8 @@ pub enum Phase {
     Error,
     EventMode,
     ContinuousTimeMode,
+    /// Co-Simulation event mode (FMI 3.0 with `eventModeUsed`).
+    StepEventMode,
 }
 
 impl Phase {
@@ -37,7 +41,7 @@ impl Phase {
     pub fn running(self) -> bool {
         matches!(
             self,
-            Phase::StepMode | Phase::EventMode | Phase::ContinuousTimeMode
+            Phase::StepMode | Phase::EventMode | Phase::ContinuousTimeMode | Phase::StepEventMode
         )
     }
 }
@@ -53,6 +57,7 @@ pub enum Interface {
 pub(super) const READABLE: &[Phase] = &[
     Phase::InitializationMode,
     Phase::StepMode,
+    Phase::StepEventMode,
     Phase::EventMode,
     Phase::ContinuousTimeMode,
     Phase::Terminated,
@@ -63,6 +68,7 @@ const WRITABLE: &[Phase] = &[
     Phase::Instantiated,
     Phase::InitializationMode,
     Phase::StepMode,
+    Phase::StepEventMode,
     Phase::EventMode,
     Phase::ContinuousTimeMode,
 ];
@@ -102,9 +108,14 @@ pub trait FmuInstance: super::exchange::MeInstance {
     fn set_input_derivatives(&mut self, vr: In<u32>, order: In<i32>, values: In<f64>)
         -> CallResult;
     fn get_output_derivatives(&self, vr: In<u32>, order: In<i32>, out: Out<f64>) -> CallResult;
-    /// `fmi2DoStep`: `Ok(OK)`, or `Ok(DISCARD)` with the message to log when the
-    /// model stopped early (the time is then the last successful one).
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(Status, Option<String>), String>;
+    /// A Co-Simulation step from `t` by `h`, returning early where `stop` allows (see
+    /// [`Stepped`]).
+    fn do_step(&mut self, t: f64, h: f64, stop: Stop) -> Result<Stepped, String>;
+    /// Co-Simulation event mode (FMI 3.0, `eventModeUsed`): from step mode, at the time
+    /// reached.
+    fn enter_step_event_mode(&mut self) -> CallResult;
+    /// Back to step mode from Co-Simulation event mode (`api` names the call).
+    fn enter_step_mode(&mut self, api: &str) -> CallResult;
     /// Absolute time of the instance (`startTime` + local time).
     fn time(&self) -> f64;
     fn save_state(&self) -> Vec<u8>;
@@ -499,7 +510,12 @@ impl<M: Model> FmuInstance for Instance<M> {
 
     fn terminate(&mut self) -> CallResult {
         self.require(
-            &[Phase::StepMode, Phase::EventMode, Phase::ContinuousTimeMode],
+            &[
+                Phase::StepMode,
+                Phase::StepEventMode,
+                Phase::EventMode,
+                Phase::ContinuousTimeMode,
+            ],
             self.names.terminate,
         )?;
         self.core.phase = Phase::Terminated;
@@ -514,6 +530,7 @@ impl<M: Model> FmuInstance for Instance<M> {
                 Phase::StepMode,
                 Phase::EventMode,
                 Phase::ContinuousTimeMode,
+                Phase::StepEventMode,
                 Phase::Terminated,
                 Phase::Error,
             ],
@@ -675,78 +692,20 @@ impl<M: Model> FmuInstance for Instance<M> {
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(Status, Option<String>), String> {
-        let api = self.names.do_step;
-        let lst = self.names.last_successful_time;
-        self.co_simulation_only(api)?;
-        self.require(&[Phase::StepMode], api)?;
-        let c = &mut self.core;
-        if !t.is_finite() || !h.is_finite() || h < 0.0 {
-            return Err(format!("{api}: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step >= 0"));
-        }
-        let now = c.start_time + c.time;
-        // The master's times carry its own rounding: a few ulps of the absolute time plus a
-        // relative 1e-9 of the local time.
-        let slack = 8.0 * f64::EPSILON * now.abs() + 1e-9 * c.time.max(1e-3);
-        if (t - now).abs() > slack {
-            return Err(format!(
-                "{api}: currentCommunicationPoint = {t} does not match the FMU time {now}"
-            ));
-        }
-        if let Some(stop) = c.stop_time {
-            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(format!(
-                    "{api}: step to {} passes the stopTime {stop}",
-                    t + h
-                ));
-            }
-        }
-        if h == 0.0 {
-            return Ok((OK, None));
-        }
-        if t + h == t || c.start_time + (c.time + h) == now {
-            return Err(format!(
-                "{api}: communicationStepSize = {h:e} s is below the time resolution at t = {t} s (the end of the step rounds to its start)"
-            ));
-        }
-        // The step runs from the master's communication point, in local time: `t - start` is
-        // exact while t <= 2*start (Sterbenz), and otherwise as exact as the master's `t`.
-        let local = t - c.start_time;
-        check_input_ranges::<M>(&c.inputs, local, local + h)
-            .map_err(|e| format!("{api} at t = {t}: {e}"))?;
-        let m = c.model.as_mut().expect("model exists in step mode");
-        let end = m
-            .do_step(&c.inputs, local, h)
-            .map_err(|e| format!("{api} at t = {t}: {e}"))?;
-        if let Some((out, x)) = non_finite_output(m, &c.inputs) {
-            return Err(format!("{api} from t = {t} by {h:e} s: the output '{out}' became {x} (not finite): the inputs or parameters are out of what the model can integrate"));
-        }
-        let (status, note) = match end {
-            StepEnd::Complete => {
-                c.time = local + h;
-                match m.take_warning() {
-                    Some(w) => (WARNING, Some(format!("{api} at t = {t}: {w}"))),
-                    None => (OK, None),
-                }
-            }
-            StepEnd::Partial { t: reached, reason } => {
-                c.time = reached;
+    fn do_step(&mut self, t: f64, h: f64, stop: Stop) -> Result<Stepped, String> {
+        self.step(t, h, stop)
+    }
 
-                let abs = c.start_time + reached;
-                (
-                    DISCARD,
-                    Some(format!("{api} from t = {t} by {h:e} s: discarded after t = {abs} ({lst}): {reason}")),
-                )
-            }
-        };
-        if self.logger.enabled(Category::Events) {
-            if let Some(msg) = m.event_report() {
-                let at = c.start_time + c.time;
-                self.logger
-                    .log(OK, Category::Events, &format!("step to t = {at}: {msg}"));
-            }
-        }
-        Ok((status, note))
+    fn enter_step_event_mode(&mut self) -> CallResult {
+        self.require(&[Phase::StepMode], self.names.enter_event_mode)?;
+        self.core.phase = Phase::StepEventMode;
+        Ok(())
+    }
+
+    fn enter_step_mode(&mut self, api: &str) -> CallResult {
+        self.require(&[Phase::StepEventMode], api)?;
+        self.core.phase = Phase::StepMode;
+        Ok(())
     }
 
     fn time(&self) -> f64 {

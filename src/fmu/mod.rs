@@ -13,3 +13,4 @@ pub mod registry;
 pub mod resources;
 mod state;
 pub mod status;
+pub mod step;

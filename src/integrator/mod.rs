@@ -281,6 +281,25 @@ pub struct Integrator<const N: usize, M> {
     /// The Runge–Kutta pair (set before the first step).
     #[serde(default)]
     pub method: Method,
+    /// Where [`Integrator::advance`] may end before its target (the master's choice for the
+    /// coming step, not part of a saved state).
+    #[serde(skip)]
+    pub stop: Stop,
+}
+
+/// Where [`Integrator::advance`] returns before reaching its target. Returning at a point
+/// the integrator reaches anyway changes nothing in its steps: continuing from there takes
+/// the very steps a run without stops takes (bit for bit), because an unclipped advance
+/// never shortens a step for its target.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Stop {
+    /// Only at the target.
+    #[default]
+    Never,
+    /// Also at the first event located on the way (the point just after it, in the new mode).
+    AtEvent,
+    /// Also after every accepted step and at every event.
+    EachStep,
 }
 
 // Dormand–Prince 5(4) coefficients.
@@ -353,6 +372,7 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
             stats,
             events_here: 0,
             method: Method::Dopri5,
+            stop: Stop::Never,
         }
     }
 
@@ -619,6 +639,9 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
                     self.dense = Some(dense);
                     ind0 = ind1;
                     self.events_here = 0;
+                    if self.stop == Stop::EachStep {
+                        break;
+                    }
                 }
                 Some((i, _lo, hi)) => {
                     // Redo the step to the event point: a full RK step is more accurate there
@@ -644,6 +667,9 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
                     self.stats.rhs_evals += 1;
                     self.dense = Some(dense);
                     n_ind = sys.indicators(&new_mode, hi, &y_hi, &mut ind0);
+                    if self.stop != Stop::Never {
+                        break;
+                    }
                 }
             }
         }

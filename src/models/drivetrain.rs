@@ -232,6 +232,10 @@ impl Model for Drivetrain {
         Ok(dt)
     }
 
+    fn set_stop(&mut self, stop: crate::integrator::Stop) {
+        self.integ.stop = stop;
+    }
+
     fn inputs_set(&mut self, slot: usize) {
         if self.sys.input_set(slot) {
             let (held, mut out) = (self.sys.inputs, std::mem::take(&mut self.out));

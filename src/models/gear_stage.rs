@@ -147,6 +147,10 @@ impl Model for GearStage {
         each!(self, s => s.do_step(inputs, t, h))
     }
 
+    fn set_stop(&mut self, stop: crate::integrator::Stop) {
+        each!(self, s => s.integ.stop = stop)
+    }
+
     fn inputs_set(&mut self, slot: usize) {
         each!(self, s => s.inputs_set(slot))
     }

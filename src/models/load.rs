@@ -367,6 +367,10 @@ impl Model for Load {
         })
     }
 
+    fn set_stop(&mut self, stop: crate::integrator::Stop) {
+        self.integ.stop = stop;
+    }
+
     fn inputs_set(&mut self, slot: usize) {
         self.sys.input_set(slot);
     }

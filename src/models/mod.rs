@@ -322,9 +322,20 @@ where
         integ.rollback(sys, now);
     }
     let budget = step_budget(h, integ.max_step, t_fast);
+    let events = integ.stats.events;
+    // A TLM port's wave ramps over the whole communication step: its steps never stop early.
+    let stop = integ.stop;
+    if sys.restart_each_step() {
+        integ.stop = crate::integrator::Stop::Never;
+    }
     let advanced = integ.advance(sys, target, changed, budget);
+    integ.stop = stop;
     sys.set_step(None);
     match advanced {
+        Ok(()) if integ.t < target => Ok(StepEnd::Stopped {
+            t: integ.t,
+            event: integ.stats.events > events,
+        }),
         Ok(()) => Ok(StepEnd::Complete),
         Err(IntegrationError::BudgetExhausted { t: reached, steps }) => Ok(StepEnd::Partial {
             t: reached,
@@ -388,6 +399,10 @@ pub enum StepEnd {
     Complete,
     /// Stopped at local time `t` < `t + h` (state valid there), for the reason given.
     Partial { t: f64, reason: String },
+    /// Returned early at local time `t` < `t + h`, as [`Model::set_stop`] allowed: at an event
+    /// located there (`event`), or after an internal step. Continuing from `t` gives the
+    /// results of a step that did not stop.
+    Stopped { t: f64, event: bool },
 }
 
 impl StepEnd {
@@ -395,7 +410,7 @@ impl StepEnd {
     pub fn reached(&self, target: f64) -> f64 {
         match self {
             StepEnd::Complete => target,
-            StepEnd::Partial { t, .. } => *t,
+            StepEnd::Partial { t, .. } | StepEnd::Stopped { t, .. } => *t,
         }
     }
 }
@@ -447,6 +462,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// that cannot reach `t + h` within its step budget stops at the last time it reached
     /// ([`StepEnd::Partial`]); what cannot be solved at all is an error.
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError>;
+
+    /// Where the coming [`Model::do_step`]s may return early ([`StepEnd::Stopped`]): at the
+    /// events the model's integrator locates, or after each internal step. Models without
+    /// such points (or whose steps are not independent of the communication step, as TLM
+    /// ports are) ignore it and always run to the end of the step.
+    fn set_stop(&mut self, _stop: crate::integrator::Stop) {}
 
     /// Accepts a model deserialized from an FMU state, given `fresh`, the model that
     /// `initialize` builds from the same (validated) parameters. Everything derived from the
