@@ -306,7 +306,7 @@ pub fn model_description<M: Model>() -> String {
 }
 
 /// The unit of the time derivative of a quantity in `unit` (one of [`UNITS`]).
-fn derivative_unit(unit: &str) -> Option<&'static str> {
+pub fn derivative_unit(unit: &str) -> Option<&'static str> {
     Some(match unit {
         "rad" => "rad/s",
         "rad/s" => "rad/s2",

@@ -1,0 +1,717 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Drivetrain" instantiationToken="{7d4e2b19-6a3c-4f8e-9b1d-2c5a8e0f3b05}" description="Monolithic drive train: dq induction motor, n gear stages with the GearStage mesh, rigid, massless or wave-method shafts, driven machine" generationTool="gearfmu 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="Drivetrain" needsCompletedIntegratorStep="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
+  <CoSimulation modelIdentifier="Drivetrain" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
+    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
+    <Unit name="N.m.s2/rad2"><BaseUnit kg="1" m="2" rad="-2"/></Unit>
+    <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
+    <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="Ohm"><BaseUnit kg="1" m="2" s="-3" A="-2"/></Unit>
+    <Unit name="H"><BaseUnit kg="1" m="2" s="-2" A="-2"/></Unit>
+    <Unit name="V"><BaseUnit kg="1" m="2" s="-3" A="-1"/></Unit>
+    <Unit name="A"><BaseUnit A="1"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="N.s2/m2"><BaseUnit kg="1" m="-1"/></Unit>
+    <Unit name="N.s3/m3"><BaseUnit kg="1" m="-2" s="1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="m2/s3"><BaseUnit m="2" s="-3"/></Unit>
+    <Unit name="Wb"><BaseUnit kg="1" m="2" s="-2" A="-1"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="MotorModel">
+      <Item name="built_in" value="1" description="built-in dq induction machine (motor.* parameters)"/>
+      <Item name="none" value="2" description="none: the rotor (inertia motor.J) is driven by the input motor.tau only"/>
+    </EnumerationType>
+    <EnumerationType name="Law">
+      <Item name="none" value="0" description="none: the input load.tau only"/>
+      <Item name="constant" value="1" description="constant tau0"/>
+      <Item name="ramp" value="2" description="ramp to the plateau tau0 at t_ramp"/>
+      <Item name="fan_pump" value="3" description="fan/pump -c_fan*w*|w|"/>
+      <Item name="table" value="4" description="table over time from load.table.file"/>
+    </EnumerationType>
+    <EnumerationType name="Excitation">
+      <Item name="angle_driven" value="1" description="angle-driven (phase follows phi_a)"/>
+      <Item name="time_driven" value="2" description="time-driven (phi_a -&gt; w_ref*t)"/>
+    </EnumerationType>
+    <EnumerationType name="StiffnessModel">
+      <Item name="constant" value="1" description="constant"/>
+      <Item name="Fourier" value="2" description="Fourier"/>
+      <Item name="rectangular" value="3" description="rectangular"/>
+      <Item name="trapezoidal" value="4" description="trapezoidal"/>
+      <Item name="table" value="5" description="table (mesh.stiffnessTable)"/>
+      <Item name="Hertzian" value="6" description="Hertzian (Chou and Yang), load-independent: rectangular with k = m*pi*E*w/(4*(1-nu^2)), m = 1 or 2 pairs from mesh.contactRatio"/>
+    </EnumerationType>
+    <EnumerationType name="DampingModel">
+      <Item name="polynomial" value="1" description="polynomial: (d + k1)*v + 3/2*k2*v^2*sgn(v) + 2*k3*v^3 (linear d*v by default)"/>
+      <Item name="parabolic" value="2" description="parabolic in x (Laschet): linear coefficient (d + k1)*(1 + c2*(x/b)^2)"/>
+      <Item name="exponential" value="3" description="exponential in x (Laschet): linear coefficient (d + k1)*exp(c2*|x|/b)"/>
+      <Item name="restitution" value="4" description="restitution (Chou and Yang): chi(e0)*k*|g|*v/max(|v0|, v_min)"/>
+    </EnumerationType>
+    <EnumerationType name="ShaftModel">
+      <Item name="rigid" value="0" description="rigid"/>
+      <Item name="massless" value="1" description="massless spring-damper"/>
+      <Item name="wave" value="2" description="wave method"/>
+    </EnumerationType>
+    <EnumerationType name="Coupling">
+      <Item name="torque" value="1" description="torque: the input &lt;flange&gt;.tau"/>
+      <Item name="TLM" value="2" description="TLM: tau = &lt;flange&gt;.c + &lt;flange&gt;.c_rate*(t - t_step) - &lt;flange&gt;.Zc*w from the transmission-line inputs"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="contact changes, stiffness switches, state-machine transitions"/>
+    <Category name="logStatusWarning" description="messages returned with fmi3Warning"/>
+    <Category name="logStatusError" description="messages returned with fmi3Error or fmi3Fatal"/>
+    <Category name="logAll" description="every FMI call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="1129" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="motor.tau" valueReference="0" description="torque the outside applies to the motor rotor (added to the air-gap torque; read with motor.coupling = 1)" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
+    <Float64 name="load.tau" valueReference="1" description="torque the outside applies to the driven machine (added to the load law; read with load.coupling = 1)" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
+    <Float64 name="motor.voltageScale" valueReference="2" description="supply voltage / V_rated (soft starter), &gt;= 0" causality="input" variability="continuous" unit="1" min="0.0" max="100.0" start="1.0"/>
+    <Float64 name="motor.frequencyScale" valueReference="3" description="supply frequency / f_rated (VFD), &gt; 0" causality="input" variability="continuous" unit="1" min="1e-6" max="100.0" start="1.0"/>
+    <Float64 name="motor.phi" valueReference="4" description="motor rotor angle" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="motor.w" valueReference="5" description="motor rotor speed" causality="output" variability="continuous" unit="rad/s"/>
+    <Float64 name="motor.a" valueReference="6" description="motor rotor acceleration" causality="output" variability="continuous" unit="rad/s2"/>
+    <Float64 name="motor.tau_el" valueReference="7" description="air-gap (electromagnetic) torque (0 with motorModel = 2)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="motor.i_s" valueReference="8" description="stator current amplitude (0 with motorModel = 2)" causality="output" variability="continuous" unit="A"/>
+    <Float64 name="motor.slip" valueReference="9" description="(w_sync - w)/w_sync (0 with motorModel = 2)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="load.phi" valueReference="10" description="driven machine angle" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="load.w" valueReference="11" description="driven machine speed" causality="output" variability="continuous" unit="rad/s"/>
+    <Float64 name="load.a" valueReference="12" description="driven machine acceleration" causality="output" variability="continuous" unit="rad/s2"/>
+    <Float64 name="load.tau_law" valueReference="13" description="torque of the load law on the driven machine" causality="output" variability="continuous" unit="N.m"/>
+    <Int32 name="solver.steps" valueReference="14" description="accepted internal solver steps" causality="output" variability="discrete"/>
+    <Int32 name="solver.rhsEvaluations" valueReference="15" description="right-hand-side evaluations" causality="output" variability="discrete"/>
+    <Float64 name="stage.force" valueReference="16" description="mesh force on the line of action" causality="output" variability="continuous" unit="N">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.delta" valueReference="17" description="mesh deflection rb_a*phi_a - rb_b*phi_b" causality="output" variability="continuous" unit="m">
+      <Dimension start="8"/>
+    </Float64>
+    <Int32 name="stage.contact" valueReference="18" description="1 drive flank, 0 gap, -1 back flank" causality="output" variability="discrete">
+      <Dimension start="8"/>
+    </Int32>
+    <Float64 name="stage.tau" valueReference="19" description="dynamic torque the mesh applies to the wheel, rb_b*F" causality="output" variability="continuous" unit="N.m">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="shaft.tau_a" valueReference="48" description="torque the shaft applies to the body at its end a (motor side)" causality="output" variability="continuous" unit="N.m">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="shaft.tau_b" valueReference="49" description="torque the shaft applies to the body at its end b (load side)" causality="output" variability="continuous" unit="N.m">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="natural_frequency" valueReference="66" description="undamped natural frequency of the linearised drive (0 if the drive has fewer), mode 1..16" causality="output" variability="continuous" unit="Hz">
+      <Dimension start="16"/>
+    </Float64>
+    <Int32 name="n" valueReference="82" description="number of gear stages, 1..8" causality="parameter" variability="fixed" initial="exact" min="1" max="8" start="4"/>
+    <Enumeration name="motorModel" valueReference="83" description="motor model" causality="parameter" variability="fixed" initial="exact" declaredType="MotorModel" start="1"/>
+    <Float64 name="w_start" valueReference="84" description="initial motor speed: all bodies turn with it at their ratios, shafts untwisted, every mesh at zero deflection (the middle of its backlash when its transmission error is 0 at the start), all bodies at angle 0, motor fluxes 0" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="-1000000.0" max="1000000.0" start="0.0"/>
+    <Float64 name="rtol" valueReference="85" description="solver relative tolerance" causality="parameter" variability="fixed" initial="exact" unit="1" min="1e-14" max="0.1" start="1e-6"/>
+    <Float64 name="maxStep" valueReference="86" description="largest internal solver step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-12" max="1000.0" start="0.0001"/>
+    <Float64 name="motor.Rs" valueReference="87" description="stator resistance" causality="parameter" variability="fixed" initial="exact" unit="Ohm" min="1e-9" max="1000000.0" start="0.262"/>
+    <Float64 name="motor.Rr" valueReference="88" description="rotor resistance referred to the stator" causality="parameter" variability="fixed" initial="exact" unit="Ohm" min="1e-9" max="1000000.0" start="0.187"/>
+    <Float64 name="motor.Ls_sigma" valueReference="89" description="stator leakage inductance" causality="parameter" variability="fixed" initial="exact" unit="H" min="1e-9" max="1000.0" start="0.0031990143561470966"/>
+    <Float64 name="motor.Lr_sigma" valueReference="90" description="rotor leakage inductance referred to the stator" causality="parameter" variability="fixed" initial="exact" unit="H" min="1e-9" max="1000.0" start="0.0031990143561470966"/>
+    <Float64 name="motor.Lm" valueReference="91" description="magnetizing inductance" causality="parameter" variability="fixed" initial="exact" unit="H" min="1e-9" max="1000.0" start="0.14329250043040312"/>
+    <Int32 name="motor.polePairs" valueReference="92" description="pole pairs" causality="parameter" variability="fixed" initial="exact" min="1" max="64" start="2"/>
+    <Float64 name="motor.V_rated" valueReference="93" description="rated line-to-line voltage (RMS)" causality="parameter" variability="fixed" initial="exact" unit="V" min="0.001" max="10000000.0" start="2300.0"/>
+    <Float64 name="motor.f_rated" valueReference="94" description="rated supply frequency" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.001" max="100000.0" start="60.0"/>
+    <Float64 name="motor.J" valueReference="95" description="rotor inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-12" max="1000000000000.0" start="11.06"/>
+    <Enumeration name="load.law" valueReference="96" description="load torque law" causality="parameter" variability="fixed" initial="exact" declaredType="Law" start="2"/>
+    <Float64 name="load.tau0" valueReference="97" description="constant torque (law 1), plateau (law 2)" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="-140000.0"/>
+    <Float64 name="load.t_ramp" valueReference="98" description="time at which the ramp reaches tau0 (law 2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="10000000000.0" start="0.5"/>
+    <Float64 name="load.c_fan" valueReference="99" description="fan/pump coefficient (law 3)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s2/rad2" min="0.0" max="1000000000.0" start="1.0"/>
+    <String name="load.table.file" valueReference="100" description="CSV file of rows &apos;time, torque&apos; over the simulation time (law 4): a path, or a file of the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="load.J" valueReference="101" description="rotor inertia of the driven machine" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-12" max="1000000000000.0" start="20000.0"/>
+    <Float64 name="stage.J_a" valueReference="102" description="pinion inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-12" max="1000000000000.0" start="0.009367565692915924 0.10352571962836533 0.8944084117940847 8.052408397897013 0.0011 0.0011 0.0011 0.0011">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.J_b" valueReference="103" description="wheel inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-12" max="1000000000000.0" start="1.876108424534512 20.97345141161364 183.1055640455569 1592.3952154044389 1.12 1.12 1.12 1.12">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.rb_a" valueReference="104" description="pinion base radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="1e-6" max="100.0" start="0.04933386259126019 0.08269295062915993 0.12967758166845536 0.2029736060897562 0.0328892417275068 0.0328892417275068 0.0328892417275068 0.0328892417275068">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.rb_b" valueReference="105" description="wheel base radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="1e-6" max="100.0" start="0.18558929260521692 0.3119779501009216 0.4905195480502442 0.7611510228365858 0.1996846819170055 0.1996846819170055 0.1996846819170055 0.1996846819170055">
+      <Dimension start="8"/>
+    </Float64>
+    <Int32 name="stage.z_a" valueReference="106" description="pinion teeth" causality="parameter" variability="fixed" initial="exact" min="1" max="10000" start="21 22 23 24 14 14 14 14">
+      <Dimension start="8"/>
+    </Int32>
+    <Int32 name="stage.z_b" valueReference="107" description="wheel teeth" causality="parameter" variability="fixed" initial="exact" min="1" max="10000" start="79 83 87 90 85 85 85 85">
+      <Dimension start="8"/>
+    </Int32>
+    <Float64 name="stage.backlash" valueReference="108" description="total backlash on the line of action (half gap b = backlash/2)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="1.0" start="0.0 0.0 0.0 0.0 0.0002 0.0002 0.0002 0.0002">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.d" valueReference="109" description="linear mesh damping in contact (damping models 1 to 3; model 4 replaces it)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000000.0" start="8479.24350319012 19901.720904208298 44592.66179588775 104636.13557897207 2666.15313437827 2666.15313437827 2666.15313437827 2666.15313437827">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.d_gap" valueReference="110" description="damping in the backlash gap (oil film)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Boolean name="stage.mesh.noPulling" valueReference="111" description="contact force never pulls the teeth together (Modelica ElastoBacklash)" causality="parameter" variability="fixed" initial="exact" start="true true true true true true true true">
+      <Dimension start="8"/>
+    </Boolean>
+    <Enumeration name="stage.excitation" valueReference="112" description="mesh excitation" causality="parameter" variability="fixed" initial="exact" declaredType="Excitation" start="1 1 1 1 1 1 1 1">
+      <Dimension start="8"/>
+    </Enumeration>
+    <Float64 name="stage.w_ref" valueReference="113" description="reference pinion speed of the time-driven excitation (tunable: the excitation angle is integrated, theta&apos; = w_ref, so the mesh phase stays continuous when it changes)" causality="parameter" variability="tunable" initial="exact" unit="rad/s" min="-1000000.0" max="1000000.0" start="151.84364492350667 151.84364492350667 151.84364492350667 151.84364492350667 151.84364492350667 151.84364492350667 151.84364492350667 151.84364492350667">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.phase0" valueReference="114" description="mesh phase at phi_a = 0" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Enumeration name="stage.mesh.stiffnessModel" valueReference="115" description="mesh stiffness model" causality="parameter" variability="fixed" initial="exact" declaredType="StiffnessModel" start="2 2 2 2 2 2 2 2">
+      <Dimension start="8"/>
+    </Enumeration>
+    <Float64 name="stage.mesh.k_mean" valueReference="116" description="mean mesh stiffness (stiffness models 1, 2)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" max="100000000000000.0" start="2000000000.0 2800000000.0000005 4000000000.0 6000000000.0 503000000.0 503000000.0 503000000.0 503000000.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.contactRatio" valueReference="117" description="contact ratio, 1 &lt;= eps &lt; 2 (stiffness models 3, 4, 6)" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="1.569 1.569 1.569 1.569 1.569 1.569 1.569 1.569">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k_min" valueReference="118" description="single-pair stiffness (stiffness models 3, 4)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" max="100000000000000.0" start="359580653.77902734 359580653.77902734 359580653.77902734 359580653.77902734 359580653.77902734 359580653.77902734 359580653.77902734 359580653.77902734">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k_max" valueReference="119" description="two-pair stiffness (stiffness models 3, 4)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" max="100000000000000.0" start="611635743.7983116 611635743.7983116 611635743.7983116 611635743.7983116 611635743.7983116 611635743.7983116 611635743.7983116 611635743.7983116">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.rampFraction" valueReference="120" description="ramp width as a fraction of a mesh cycle (stiffness model 4)" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="0.1 0.1 0.1 0.1 0.1 0.1 0.1 0.1">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k_cos" valueReference="121" description="cosine coefficient of harmonic 1..8" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="-100000000000000.0" max="100000000000000.0" start="200000000.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 280000000.00000006 0.0 0.0 0.0 0.0 0.0 0.0 0.0 400000000.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 600000000.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 32700000.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 32700000.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 32700000.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 32700000.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k_sin" valueReference="129" description="sine coefficient of harmonic 1..8" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="-100000000000000.0" max="100000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.te.amplitude" valueReference="137" description="transmission error amplitude 1..8" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1.0" max="1.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 1e-5 0.0 0.0 0.0 0.0 0.0 0.0 0.0 1e-5 0.0 0.0 0.0 0.0 0.0 0.0 0.0 1e-5 0.0 0.0 0.0 0.0 0.0 0.0 0.0 1e-5 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.te.order" valueReference="145" description="order per pinion revolution of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0 14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0 14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0 14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0 14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0 14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0 14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0 14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0">
+      <Dimension start="8"/>
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.te.phase" valueReference="153" description="phase of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+      <Dimension start="8"/>
+    </Float64>
+    <Boolean name="stage.mesh.stiffnessFromGeometry" valueReference="161" description="take the mesh stiffness from the gear geometry (ISO 6336-1 method B): k_mean = c_gamma_alpha*b (models 1, 2); k_min = c&apos;*b, k_max = 1.75*c&apos;*b and the contact ratio from the tip circles (models 3, 4); refused with model 5, no effect on model 6 (the geometry is still validated)" causality="parameter" variability="fixed" initial="exact" start="false false false false false false false false">
+      <Dimension start="8"/>
+    </Boolean>
+    <Float64 name="stage.geometry.module" valueReference="162" description="normal module m_n" causality="parameter" variability="fixed" initial="exact" unit="m" min="1e-6" max="100.0" start="0.005 0.008 0.012 0.018 0.005 0.005 0.005 0.005">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.geometry.pressureAngle" valueReference="163" description="normal pressure angle alpha_n" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.3490658503988659 0.3490658503988659 0.3490658503988659 0.3490658503988659 0.3490658503988659 0.3490658503988659 0.3490658503988659 0.3490658503988659">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.geometry.helixAngle" valueReference="164" description="helix angle beta (single-pair stiffness c&apos;, virtual tooth numbers)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.geometry.faceWidth" valueReference="165" description="face width b" causality="parameter" variability="fixed" initial="exact" unit="m" min="1e-6" max="100.0" start="0.1 0.14 0.2 0.3 0.0265 0.0265 0.0265 0.0265">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.geometry.x_a" valueReference="166" description="profile shift coefficient of the pinion" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="0.2 0.2 0.2 0.2 0.2 0.2 0.2 0.2">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.geometry.x_b" valueReference="167" description="profile shift coefficient of the wheel" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.geometry.addendum" valueReference="168" description="basic rack addendum h_aP/m_n (tip diameters d + 2 m_n (h_aP + x))" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="1.0 1.0 1.0 1.0 1.0 1.0 1.0 1.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.geometry.dedendum" valueReference="169" description="basic rack dedendum h_fP/m_n (ISO 6336 basic rack factor C_B)" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="1.25 1.25 1.25 1.25 1.25 1.25 1.25 1.25">
+      <Dimension start="8"/>
+    </Float64>
+    <String name="stage.mesh.stiffnessTable" valueReference="170" description="CSV file of the mesh stiffness [N/m] over one mesh cycle (model 5): rows &apos;x, k&apos;, x spanning one cycle in any unit, last row closing the period; a path, or a file of the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <Dimension start="8"/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+    </String>
+    <String name="stage.te.table" valueReference="171" description="CSV file of a transmission error [m] over one pinion revolution, added to the harmonic terms (rows &apos;x, e&apos;, x spanning one revolution); empty: none" causality="parameter" variability="fixed" initial="exact">
+      <Dimension start="8"/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+      <Start value=""/>
+    </String>
+    <Enumeration name="stage.mesh.dampingModel" valueReference="172" description="contact damping law" causality="parameter" variability="fixed" initial="exact" declaredType="DampingModel" start="1 1 1 1 1 1 1 1">
+      <Dimension start="8"/>
+    </Enumeration>
+    <Float64 name="stage.mesh.k1" valueReference="173" description="linear tooth-material damping in contact, added to mesh.d (damping models 1 to 3)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k2" valueReference="174" description="quadratic tooth-material damping in contact: 3/2*k2*v^2*sgn(v) (damping models 1 to 3)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/m2" min="0.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k3" valueReference="175" description="cubic tooth-material damping in contact: 2*k3*v^3 (damping models 1 to 3)" causality="parameter" variability="fixed" initial="exact" unit="N.s3/m3" min="0.0" max="1e18" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k1m" valueReference="176" description="linear oil-film damping in the gap, added to mesh.d_gap (every damping model)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k2m" valueReference="177" description="quadratic oil-film damping in the gap: 3/2*k2m*v^2*sgn(v) (every damping model)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/m2" min="0.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.k3m" valueReference="178" description="cubic oil-film damping in the gap: 2*k3m*v^3 (every damping model)" causality="parameter" variability="fixed" initial="exact" unit="N.s3/m3" min="0.0" max="1e18" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.c2" valueReference="179" description="shape coefficient c2 of the parabolic (damping model 2, &gt;= 0) and exponential (model 3, |c2| &lt;= 50) laws" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.restitution" valueReference="180" description="coefficient of restitution e0 in (0, 1] (damping model 4)" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="0.8 0.8 0.8 0.8 0.8 0.8 0.8 0.8">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.v_min" valueReference="181" description="smallest impact speed the restitution damping divides by (damping model 4)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="1e-9" max="10000.0" start="0.001 0.001 0.001 0.001 0.001 0.001 0.001 0.001">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.E" valueReference="182" description="Young&apos;s modulus of both gears (stiffness model 6)" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="1000.0" max="10000000000000.0" start="206000000000.0 206000000000.0 206000000000.0 206000000000.0 206000000000.0 206000000000.0 206000000000.0 206000000000.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.nu" valueReference="183" description="Poisson&apos;s ratio of both gears, 0 &lt;= nu &lt; 0.5 (stiffness model 6)" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="0.3 0.3 0.3 0.3 0.3 0.3 0.3 0.3">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.mesh.toothWidth" valueReference="184" description="length of the contact line w (the tooth thickness of the Hertzian formula: the face width), W = w*rb_b^2 (stiffness model 6)" causality="parameter" variability="fixed" initial="exact" unit="m" min="1e-6" max="100.0" start="0.02 0.02 0.02 0.02 0.02 0.02 0.02 0.02">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.backlash.amplitude" valueReference="185" description="amplitude of the backlash variation A_j sin(o_j*theta + p_j), harmonic 1..4" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1.0" max="1.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="stage.backlash.order" valueReference="189" description="order per pinion revolution of backlash harmonic 1..4" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="1.0 2.0 3.0 4.0 1.0 2.0 3.0 4.0 1.0 2.0 3.0 4.0 1.0 2.0 3.0 4.0 1.0 2.0 3.0 4.0 1.0 2.0 3.0 4.0 1.0 2.0 3.0 4.0 1.0 2.0 3.0 4.0">
+      <Dimension start="8"/>
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="stage.backlash.phase" valueReference="193" description="phase of backlash harmonic 1..4" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="stage.backlash.b1" valueReference="197" description="random backlash filter e_r&apos;&apos; + b1*e_r&apos; + b2*e_r = G: coefficient b1 &gt; 0" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="1000000000.0" start="100.0 100.0 100.0 100.0 100.0 100.0 100.0 100.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.backlash.b2" valueReference="198" description="random backlash filter coefficient b2 &gt; 0" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="1e-6" max="1000000000000000.0" start="100000.0 100000.0 100000.0 100000.0 100000.0 100000.0 100000.0 100000.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.backlash.intensity" valueReference="199" description="white-noise intensity q, E[G(t)G(t&apos;)] = q*delta(t-t&apos;); variance of e_r = q/(2*b1*b2); 0: no random part" causality="parameter" variability="fixed" initial="exact" unit="m2/s3" min="0.0" max="1000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Int32 name="stage.backlash.seed" valueReference="200" description="seed of the random backlash generator (PCG-64)" causality="parameter" variability="fixed" initial="exact" min="-2147483648" max="2147483647" start="1 1 1 1 1 1 1 1">
+      <Dimension start="8"/>
+    </Int32>
+    <Float64 name="stage.backlash.noiseStep" valueReference="201" description="time grid of the exactly discretized random backlash (cubic Hermite in between)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" max="1000.0" start="0.0001 0.0001 0.0001 0.0001 0.0001 0.0001 0.0001 0.0001">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="stage.backlash.wearRate" valueReference="202" description="wear: growth of the total backlash per mesh cycle (&gt;= 0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="0.01" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Enumeration name="shaft.shaftModel" valueReference="910" description="shaft model" causality="parameter" variability="fixed" initial="exact" declaredType="ShaftModel" start="2 2 2 2 2 1 1 1 1">
+      <Dimension start="9"/>
+    </Enumeration>
+    <Float64 name="shaft.c" valueReference="911" description="torsional stiffness (model 1)" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="0.0" max="100000000000000.0" start="795215.6404399165 795215.6404399165 795215.6404399165 795215.6404399165 795215.6404399165 795215.6404399165 795215.6404399165 795215.6404399165 795215.6404399165">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="shaft.d" valueReference="912" description="material damping between the ends (c_l of the wave-method paper)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="16.353902340967025 133.2902575198275 1033.2959525751946 3960.974746121529 667120.6360639496 0.0 0.0 0.0 0.0">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="shaft.G" valueReference="913" description="shear modulus (model 2)" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="1000.0" max="10000000000000.0" start="81000000000.0 81000000000.0 81000000000.0 81000000000.0 81000000000.0 81000000000.0 81000000000.0 81000000000.0 81000000000.0">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="shaft.rho" valueReference="914" description="density (model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" min="0.001" max="100000.0" start="7850.0 7850.0 7850.0 7850.0 7850.0 7850.0 7850.0 7850.0 7850.0">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="shaft.length" valueReference="915" description="shaft length (model 2)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0001" max="10000.0" start="0.68 0.67 0.79 1.27 0.59 1.0 1.0 1.0 1.0">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="shaft.d_outer" valueReference="916" description="outer diameter (model 2)" causality="parameter" variability="fixed" initial="exact" unit="m" min="1e-5" max="100.0" start="0.125 0.195 0.33 0.42 1.2 0.1 0.1 0.1 0.1">
+      <Dimension start="9"/>
+    </Float64>
+    <Float64 name="shaft.d_inner" valueReference="917" description="bore diameter, 0 for a solid shaft (model 2)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="100.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="9"/>
+    </Float64>
+    <Int32 name="shaft.waveCells" valueReference="918" description="cells per travel time of the wave line, 2..100000 (Drivetrain: below 8 taken as 8); 0: automatic, the Shaft T_d/(4h) for its first step h, the Drivetrain 32 (model 2, torque coupling)" causality="parameter" variability="fixed" initial="exact" min="0" max="100000" start="0 0 0 0 0 0 0 0 0">
+      <Dimension start="9"/>
+    </Int32>
+    <Enumeration name="motor.coupling" valueReference="991" description="coupling of the flange (TLM: the wave, its slope and the impedance of a line instead of a torque)" causality="parameter" variability="fixed" initial="exact" declaredType="Coupling" start="1"/>
+    <Float64 name="motor.c" valueReference="992" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
+    <Float64 name="motor.c_rate" valueReference="993" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
+    <Float64 name="motor.Zc" valueReference="994" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
+    <Float64 name="motor.tau_line" valueReference="995" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Enumeration name="load.coupling" valueReference="996" description="coupling of the flange (TLM: the wave, its slope and the impedance of a line instead of a torque)" causality="parameter" variability="fixed" initial="exact" declaredType="Coupling" start="1"/>
+    <Float64 name="load.c" valueReference="997" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
+    <Float64 name="load.c_rate" valueReference="998" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
+    <Float64 name="load.Zc" valueReference="999" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
+    <Float64 name="load.tau_line" valueReference="1000" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="state.phi_0" valueReference="1001" description="motor rotor angle" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1.0"/>
+    <Float64 name="state.w_0" valueReference="1002" description="motor rotor speed" causality="local" variability="continuous" initial="calculated" unit="rad/s" nominal="100.0"/>
+    <Float64 name="state.q[1]" valueReference="1003" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[1]" valueReference="1004" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[2]" valueReference="1005" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[2]" valueReference="1006" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[3]" valueReference="1007" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[3]" valueReference="1008" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[4]" valueReference="1009" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[4]" valueReference="1010" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[5]" valueReference="1011" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[5]" valueReference="1012" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[6]" valueReference="1013" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[6]" valueReference="1014" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[7]" valueReference="1015" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[7]" valueReference="1016" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[8]" valueReference="1017" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[8]" valueReference="1018" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[9]" valueReference="1019" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[9]" valueReference="1020" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[10]" valueReference="1021" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[10]" valueReference="1022" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[11]" valueReference="1023" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[11]" valueReference="1024" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[12]" valueReference="1025" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[12]" valueReference="1026" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[13]" valueReference="1027" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[13]" valueReference="1028" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[14]" valueReference="1029" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[14]" valueReference="1030" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[15]" valueReference="1031" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[15]" valueReference="1032" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[16]" valueReference="1033" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[16]" valueReference="1034" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.q[17]" valueReference="1035" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>
+    <Float64 name="state.q_dot[17]" valueReference="1036" description="rate of that relative coordinate [rad/s or m/s] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="0.001"/>
+    <Float64 name="state.psi_qs" valueReference="1037" description="motor flux linkage (synchronous frame; 0 without the built-in motor)" causality="local" variability="continuous" initial="calculated" unit="Wb" nominal="10.0"/>
+    <Float64 name="state.psi_ds" valueReference="1038" description="motor flux linkage (synchronous frame; 0 without the built-in motor)" causality="local" variability="continuous" initial="calculated" unit="Wb" nominal="10.0"/>
+    <Float64 name="state.psi_qr" valueReference="1039" description="motor flux linkage (synchronous frame; 0 without the built-in motor)" causality="local" variability="continuous" initial="calculated" unit="Wb" nominal="10.0"/>
+    <Float64 name="state.psi_dr" valueReference="1040" description="motor flux linkage (synchronous frame; 0 without the built-in motor)" causality="local" variability="continuous" initial="calculated" unit="Wb" nominal="10.0"/>
+    <Float64 name="der(state.phi_0)" valueReference="1041" description="time derivative of state.phi_0" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="1001"/>
+    <Float64 name="der(state.w_0)" valueReference="1042" description="time derivative of state.w_0" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="1002"/>
+    <Float64 name="der(state.q[1])" valueReference="1043" description="time derivative of state.q[1]" causality="local" variability="continuous" initial="calculated" derivative="1003"/>
+    <Float64 name="der(state.q_dot[1])" valueReference="1044" description="time derivative of state.q_dot[1]" causality="local" variability="continuous" initial="calculated" derivative="1004"/>
+    <Float64 name="der(state.q[2])" valueReference="1045" description="time derivative of state.q[2]" causality="local" variability="continuous" initial="calculated" derivative="1005"/>
+    <Float64 name="der(state.q_dot[2])" valueReference="1046" description="time derivative of state.q_dot[2]" causality="local" variability="continuous" initial="calculated" derivative="1006"/>
+    <Float64 name="der(state.q[3])" valueReference="1047" description="time derivative of state.q[3]" causality="local" variability="continuous" initial="calculated" derivative="1007"/>
+    <Float64 name="der(state.q_dot[3])" valueReference="1048" description="time derivative of state.q_dot[3]" causality="local" variability="continuous" initial="calculated" derivative="1008"/>
+    <Float64 name="der(state.q[4])" valueReference="1049" description="time derivative of state.q[4]" causality="local" variability="continuous" initial="calculated" derivative="1009"/>
+    <Float64 name="der(state.q_dot[4])" valueReference="1050" description="time derivative of state.q_dot[4]" causality="local" variability="continuous" initial="calculated" derivative="1010"/>
+    <Float64 name="der(state.q[5])" valueReference="1051" description="time derivative of state.q[5]" causality="local" variability="continuous" initial="calculated" derivative="1011"/>
+    <Float64 name="der(state.q_dot[5])" valueReference="1052" description="time derivative of state.q_dot[5]" causality="local" variability="continuous" initial="calculated" derivative="1012"/>
+    <Float64 name="der(state.q[6])" valueReference="1053" description="time derivative of state.q[6]" causality="local" variability="continuous" initial="calculated" derivative="1013"/>
+    <Float64 name="der(state.q_dot[6])" valueReference="1054" description="time derivative of state.q_dot[6]" causality="local" variability="continuous" initial="calculated" derivative="1014"/>
+    <Float64 name="der(state.q[7])" valueReference="1055" description="time derivative of state.q[7]" causality="local" variability="continuous" initial="calculated" derivative="1015"/>
+    <Float64 name="der(state.q_dot[7])" valueReference="1056" description="time derivative of state.q_dot[7]" causality="local" variability="continuous" initial="calculated" derivative="1016"/>
+    <Float64 name="der(state.q[8])" valueReference="1057" description="time derivative of state.q[8]" causality="local" variability="continuous" initial="calculated" derivative="1017"/>
+    <Float64 name="der(state.q_dot[8])" valueReference="1058" description="time derivative of state.q_dot[8]" causality="local" variability="continuous" initial="calculated" derivative="1018"/>
+    <Float64 name="der(state.q[9])" valueReference="1059" description="time derivative of state.q[9]" causality="local" variability="continuous" initial="calculated" derivative="1019"/>
+    <Float64 name="der(state.q_dot[9])" valueReference="1060" description="time derivative of state.q_dot[9]" causality="local" variability="continuous" initial="calculated" derivative="1020"/>
+    <Float64 name="der(state.q[10])" valueReference="1061" description="time derivative of state.q[10]" causality="local" variability="continuous" initial="calculated" derivative="1021"/>
+    <Float64 name="der(state.q_dot[10])" valueReference="1062" description="time derivative of state.q_dot[10]" causality="local" variability="continuous" initial="calculated" derivative="1022"/>
+    <Float64 name="der(state.q[11])" valueReference="1063" description="time derivative of state.q[11]" causality="local" variability="continuous" initial="calculated" derivative="1023"/>
+    <Float64 name="der(state.q_dot[11])" valueReference="1064" description="time derivative of state.q_dot[11]" causality="local" variability="continuous" initial="calculated" derivative="1024"/>
+    <Float64 name="der(state.q[12])" valueReference="1065" description="time derivative of state.q[12]" causality="local" variability="continuous" initial="calculated" derivative="1025"/>
+    <Float64 name="der(state.q_dot[12])" valueReference="1066" description="time derivative of state.q_dot[12]" causality="local" variability="continuous" initial="calculated" derivative="1026"/>
+    <Float64 name="der(state.q[13])" valueReference="1067" description="time derivative of state.q[13]" causality="local" variability="continuous" initial="calculated" derivative="1027"/>
+    <Float64 name="der(state.q_dot[13])" valueReference="1068" description="time derivative of state.q_dot[13]" causality="local" variability="continuous" initial="calculated" derivative="1028"/>
+    <Float64 name="der(state.q[14])" valueReference="1069" description="time derivative of state.q[14]" causality="local" variability="continuous" initial="calculated" derivative="1029"/>
+    <Float64 name="der(state.q_dot[14])" valueReference="1070" description="time derivative of state.q_dot[14]" causality="local" variability="continuous" initial="calculated" derivative="1030"/>
+    <Float64 name="der(state.q[15])" valueReference="1071" description="time derivative of state.q[15]" causality="local" variability="continuous" initial="calculated" derivative="1031"/>
+    <Float64 name="der(state.q_dot[15])" valueReference="1072" description="time derivative of state.q_dot[15]" causality="local" variability="continuous" initial="calculated" derivative="1032"/>
+    <Float64 name="der(state.q[16])" valueReference="1073" description="time derivative of state.q[16]" causality="local" variability="continuous" initial="calculated" derivative="1033"/>
+    <Float64 name="der(state.q_dot[16])" valueReference="1074" description="time derivative of state.q_dot[16]" causality="local" variability="continuous" initial="calculated" derivative="1034"/>
+    <Float64 name="der(state.q[17])" valueReference="1075" description="time derivative of state.q[17]" causality="local" variability="continuous" initial="calculated" derivative="1035"/>
+    <Float64 name="der(state.q_dot[17])" valueReference="1076" description="time derivative of state.q_dot[17]" causality="local" variability="continuous" initial="calculated" derivative="1036"/>
+    <Float64 name="der(state.psi_qs)" valueReference="1077" description="time derivative of state.psi_qs" causality="local" variability="continuous" initial="calculated" unit="V" derivative="1037"/>
+    <Float64 name="der(state.psi_ds)" valueReference="1078" description="time derivative of state.psi_ds" causality="local" variability="continuous" initial="calculated" unit="V" derivative="1038"/>
+    <Float64 name="der(state.psi_qr)" valueReference="1079" description="time derivative of state.psi_qr" causality="local" variability="continuous" initial="calculated" unit="V" derivative="1039"/>
+    <Float64 name="der(state.psi_dr)" valueReference="1080" description="time derivative of state.psi_dr" causality="local" variability="continuous" initial="calculated" unit="V" derivative="1040"/>
+    <Float64 name="eventIndicator_1" valueReference="1081" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_2" valueReference="1082" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_3" valueReference="1083" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_4" valueReference="1084" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_5" valueReference="1085" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_6" valueReference="1086" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_7" valueReference="1087" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_8" valueReference="1088" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_9" valueReference="1089" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_10" valueReference="1090" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_11" valueReference="1091" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_12" valueReference="1092" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_13" valueReference="1093" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_14" valueReference="1094" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_15" valueReference="1095" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_16" valueReference="1096" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_17" valueReference="1097" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_18" valueReference="1098" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_19" valueReference="1099" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_20" valueReference="1100" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_21" valueReference="1101" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_22" valueReference="1102" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_23" valueReference="1103" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_24" valueReference="1104" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_25" valueReference="1105" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_26" valueReference="1106" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_27" valueReference="1107" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_28" valueReference="1108" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_29" valueReference="1109" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_30" valueReference="1110" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_31" valueReference="1111" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_32" valueReference="1112" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_33" valueReference="1113" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_34" valueReference="1114" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_35" valueReference="1115" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_36" valueReference="1116" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_37" valueReference="1117" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_38" valueReference="1118" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_39" valueReference="1119" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_40" valueReference="1120" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_41" valueReference="1121" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_42" valueReference="1122" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_43" valueReference="1123" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_44" valueReference="1124" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_45" valueReference="1125" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_46" valueReference="1126" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_47" valueReference="1127" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator_48" valueReference="1128" description="Model Exchange event indicator: an event where it changes sign" causality="local" variability="continuous" initial="calculated"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="4" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="5" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="6" dependencies="0 992 994 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="7" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="8" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="9" dependencies="3 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="10" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="11" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="12" dependencies="1 997 999 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="13" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="14" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="15" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="16" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="17" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="18" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="19" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="48" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="49" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="66" dependencies="1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="995" dependencies="0 992 994 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="1000" dependencies="1 997 999 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="1041" dependencies="1002"/>
+    <ContinuousStateDerivative valueReference="1042" dependencies="0 1001 1002 1003 1004 1037 1038 1039 1040"/>
+    <ContinuousStateDerivative valueReference="1043" dependencies="1004"/>
+    <ContinuousStateDerivative valueReference="1044" dependencies="0 1 1001 1002 1003 1004 1005 1006 1037 1038 1039 1040"/>
+    <ContinuousStateDerivative valueReference="1045" dependencies="1006"/>
+    <ContinuousStateDerivative valueReference="1046" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008"/>
+    <ContinuousStateDerivative valueReference="1047" dependencies="1008"/>
+    <ContinuousStateDerivative valueReference="1048" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010"/>
+    <ContinuousStateDerivative valueReference="1049" dependencies="1010"/>
+    <ContinuousStateDerivative valueReference="1050" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012"/>
+    <ContinuousStateDerivative valueReference="1051" dependencies="1012"/>
+    <ContinuousStateDerivative valueReference="1052" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014"/>
+    <ContinuousStateDerivative valueReference="1053" dependencies="1014"/>
+    <ContinuousStateDerivative valueReference="1054" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016"/>
+    <ContinuousStateDerivative valueReference="1055" dependencies="1016"/>
+    <ContinuousStateDerivative valueReference="1056" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018"/>
+    <ContinuousStateDerivative valueReference="1057" dependencies="1018"/>
+    <ContinuousStateDerivative valueReference="1058" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020"/>
+    <ContinuousStateDerivative valueReference="1059" dependencies="1020"/>
+    <ContinuousStateDerivative valueReference="1060" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022"/>
+    <ContinuousStateDerivative valueReference="1061" dependencies="1022"/>
+    <ContinuousStateDerivative valueReference="1062" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024"/>
+    <ContinuousStateDerivative valueReference="1063" dependencies="1024"/>
+    <ContinuousStateDerivative valueReference="1064" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026"/>
+    <ContinuousStateDerivative valueReference="1065" dependencies="1026"/>
+    <ContinuousStateDerivative valueReference="1066" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028"/>
+    <ContinuousStateDerivative valueReference="1067" dependencies="1028"/>
+    <ContinuousStateDerivative valueReference="1068" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030"/>
+    <ContinuousStateDerivative valueReference="1069" dependencies="1030"/>
+    <ContinuousStateDerivative valueReference="1070" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032"/>
+    <ContinuousStateDerivative valueReference="1071" dependencies="1032"/>
+    <ContinuousStateDerivative valueReference="1072" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034"/>
+    <ContinuousStateDerivative valueReference="1073" dependencies="1034"/>
+    <ContinuousStateDerivative valueReference="1074" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036"/>
+    <ContinuousStateDerivative valueReference="1075" dependencies="1036"/>
+    <ContinuousStateDerivative valueReference="1076" dependencies="1 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036"/>
+    <ContinuousStateDerivative valueReference="1077" dependencies="2 3 1037 1038 1039"/>
+    <ContinuousStateDerivative valueReference="1078" dependencies="3 1037 1038 1040"/>
+    <ContinuousStateDerivative valueReference="1079" dependencies="3 1002 1037 1039 1040"/>
+    <ContinuousStateDerivative valueReference="1080" dependencies="3 1002 1038 1039 1040"/>
+    <InitialUnknown valueReference="4" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="5" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="6" dependencies="0 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 992 994 996"/>
+    <InitialUnknown valueReference="7" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="8" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="9" dependencies="3 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="10" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="11" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="12" dependencies="1 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996 997 999"/>
+    <InitialUnknown valueReference="13" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="14" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="15" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="16" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="17" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="18" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="19" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="48" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="49" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="66" dependencies="82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996"/>
+    <InitialUnknown valueReference="995" dependencies="0 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 992 994 996"/>
+    <InitialUnknown valueReference="1000" dependencies="1 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 911 912 913 914 915 916 917 918 991 996 997 999"/>
+    <InitialUnknown valueReference="1001" dependencies=""/>
+    <InitialUnknown valueReference="1002" dependencies="84 910 991 996"/>
+    <InitialUnknown valueReference="1003" dependencies=""/>
+    <InitialUnknown valueReference="1004" dependencies=""/>
+    <InitialUnknown valueReference="1005" dependencies=""/>
+    <InitialUnknown valueReference="1006" dependencies=""/>
+    <InitialUnknown valueReference="1007" dependencies=""/>
+    <InitialUnknown valueReference="1008" dependencies=""/>
+    <InitialUnknown valueReference="1009" dependencies=""/>
+    <InitialUnknown valueReference="1010" dependencies=""/>
+    <InitialUnknown valueReference="1011" dependencies=""/>
+    <InitialUnknown valueReference="1012" dependencies=""/>
+    <InitialUnknown valueReference="1013" dependencies=""/>
+    <InitialUnknown valueReference="1014" dependencies=""/>
+    <InitialUnknown valueReference="1015" dependencies=""/>
+    <InitialUnknown valueReference="1016" dependencies=""/>
+    <InitialUnknown valueReference="1017" dependencies=""/>
+    <InitialUnknown valueReference="1018" dependencies=""/>
+    <InitialUnknown valueReference="1019" dependencies=""/>
+    <InitialUnknown valueReference="1020" dependencies=""/>
+    <InitialUnknown valueReference="1021" dependencies=""/>
+    <InitialUnknown valueReference="1022" dependencies=""/>
+    <InitialUnknown valueReference="1023" dependencies=""/>
+    <InitialUnknown valueReference="1024" dependencies=""/>
+    <InitialUnknown valueReference="1025" dependencies=""/>
+    <InitialUnknown valueReference="1026" dependencies=""/>
+    <InitialUnknown valueReference="1027" dependencies=""/>
+    <InitialUnknown valueReference="1028" dependencies=""/>
+    <InitialUnknown valueReference="1029" dependencies=""/>
+    <InitialUnknown valueReference="1030" dependencies=""/>
+    <InitialUnknown valueReference="1031" dependencies=""/>
+    <InitialUnknown valueReference="1032" dependencies=""/>
+    <InitialUnknown valueReference="1033" dependencies=""/>
+    <InitialUnknown valueReference="1034" dependencies=""/>
+    <InitialUnknown valueReference="1035" dependencies=""/>
+    <InitialUnknown valueReference="1036" dependencies=""/>
+    <InitialUnknown valueReference="1037" dependencies=""/>
+    <InitialUnknown valueReference="1038" dependencies=""/>
+    <InitialUnknown valueReference="1039" dependencies=""/>
+    <InitialUnknown valueReference="1040" dependencies=""/>
+    <InitialUnknown valueReference="1041" dependencies="84 910 991 996"/>
+    <InitialUnknown valueReference="1042" dependencies="0 84 95 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1043" dependencies=""/>
+    <InitialUnknown valueReference="1044" dependencies="0 1 82 84 95 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1045" dependencies=""/>
+    <InitialUnknown valueReference="1046" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1047" dependencies=""/>
+    <InitialUnknown valueReference="1048" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1049" dependencies=""/>
+    <InitialUnknown valueReference="1050" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1051" dependencies=""/>
+    <InitialUnknown valueReference="1052" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1053" dependencies=""/>
+    <InitialUnknown valueReference="1054" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1055" dependencies=""/>
+    <InitialUnknown valueReference="1056" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1057" dependencies=""/>
+    <InitialUnknown valueReference="1058" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1059" dependencies=""/>
+    <InitialUnknown valueReference="1060" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1061" dependencies=""/>
+    <InitialUnknown valueReference="1062" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1063" dependencies=""/>
+    <InitialUnknown valueReference="1064" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1065" dependencies=""/>
+    <InitialUnknown valueReference="1066" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1067" dependencies=""/>
+    <InitialUnknown valueReference="1068" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1069" dependencies=""/>
+    <InitialUnknown valueReference="1070" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1071" dependencies=""/>
+    <InitialUnknown valueReference="1072" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1073" dependencies=""/>
+    <InitialUnknown valueReference="1074" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1075" dependencies=""/>
+    <InitialUnknown valueReference="1076" dependencies="1 82 84 96 97 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 129 137 145 153 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 189 193 197 198 199 200 201 202 910 991 996"/>
+    <InitialUnknown valueReference="1077" dependencies="2 83 93 910 991 996"/>
+    <InitialUnknown valueReference="1078" dependencies=""/>
+    <InitialUnknown valueReference="1079" dependencies=""/>
+    <InitialUnknown valueReference="1080" dependencies=""/>
+    <EventIndicator valueReference="1081"/>
+    <EventIndicator valueReference="1082"/>
+    <EventIndicator valueReference="1083"/>
+    <EventIndicator valueReference="1084"/>
+    <EventIndicator valueReference="1085"/>
+    <EventIndicator valueReference="1086"/>
+    <EventIndicator valueReference="1087"/>
+    <EventIndicator valueReference="1088"/>
+    <EventIndicator valueReference="1089"/>
+    <EventIndicator valueReference="1090"/>
+    <EventIndicator valueReference="1091"/>
+    <EventIndicator valueReference="1092"/>
+    <EventIndicator valueReference="1093"/>
+    <EventIndicator valueReference="1094"/>
+    <EventIndicator valueReference="1095"/>
+    <EventIndicator valueReference="1096"/>
+    <EventIndicator valueReference="1097"/>
+    <EventIndicator valueReference="1098"/>
+    <EventIndicator valueReference="1099"/>
+    <EventIndicator valueReference="1100"/>
+    <EventIndicator valueReference="1101"/>
+    <EventIndicator valueReference="1102"/>
+    <EventIndicator valueReference="1103"/>
+    <EventIndicator valueReference="1104"/>
+    <EventIndicator valueReference="1105"/>
+    <EventIndicator valueReference="1106"/>
+    <EventIndicator valueReference="1107"/>
+    <EventIndicator valueReference="1108"/>
+    <EventIndicator valueReference="1109"/>
+    <EventIndicator valueReference="1110"/>
+    <EventIndicator valueReference="1111"/>
+    <EventIndicator valueReference="1112"/>
+    <EventIndicator valueReference="1113"/>
+    <EventIndicator valueReference="1114"/>
+    <EventIndicator valueReference="1115"/>
+    <EventIndicator valueReference="1116"/>
+    <EventIndicator valueReference="1117"/>
+    <EventIndicator valueReference="1118"/>
+    <EventIndicator valueReference="1119"/>
+    <EventIndicator valueReference="1120"/>
+    <EventIndicator valueReference="1121"/>
+    <EventIndicator valueReference="1122"/>
+    <EventIndicator valueReference="1123"/>
+    <EventIndicator valueReference="1124"/>
+    <EventIndicator valueReference="1125"/>
+    <EventIndicator valueReference="1126"/>
+    <EventIndicator valueReference="1127"/>
+    <EventIndicator valueReference="1128"/>
+  </ModelStructure>
+</fmiModelDescription>
