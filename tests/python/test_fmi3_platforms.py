@@ -73,7 +73,8 @@ MASTER_CALLS = {"fmi3InstantiateCoSimulation", "fmi3EnterInitializationMode", "f
 # Mach-O header fields (mach-o/loader.h): magic, CPU types, file type, load commands.
 MH_MAGIC_64, MH_DYLIB = 0xFEEDFACF, 6
 CPU = {"x86_64-darwin": 0x01000007, "aarch64-darwin": 0x0100000C}
-LC_ID_DYLIB, LC_LOAD_DYLIB, LC_CODE_SIGNATURE, LC_BUILD_VERSION = 0xD, 0xC, 0x1D, 0x32
+LC_ID_DYLIB, LC_LOAD_DYLIB, LC_CODE_SIGNATURE = 0xD, 0xC, 0x1D
+LC_VERSION_MIN_MACOSX, LC_BUILD_VERSION = 0x24, 0x32
 
 
 def host_has_fma():
@@ -359,8 +360,8 @@ DARWIN = [(fmu, p) for fmu in DIST3 for p in CPU]
 @pytest.mark.parametrize("fmu,platform", DARWIN, ids=[f"{f.stem}-{p}" for f, p in DARWIN])
 def test_darwin_dylib_is_a_valid_macho(fmu, platform):
     """The darwin binaries (built, not run here): a thin 64-bit Mach-O dylib of the right CPU,
-    that links against libSystem only, names itself @rpath/... (no build path), carries a build
-    version (minimum macOS) and, on arm64, the code signature macOS requires to load code."""
+    that links against libSystem only, names itself @rpath/... (no build path), names its
+    minimum macOS and, on arm64, the code signature macOS requires to load code."""
     unzipped = pathlib.Path(extracted(fmu))
     name = read_model_description(str(fmu)).coSimulation.modelIdentifier
     lib = unzipped / "binaries" / platform / f"{name}.dylib"
@@ -372,7 +373,9 @@ def test_darwin_dylib_is_a_valid_macho(fmu, platform):
     kinds = [c for c, _ in cmds]
     assert [dylib_name(p) for c, p in cmds if c == LC_LOAD_DYLIB] == ["/usr/lib/libSystem.B.dylib"]
     assert [dylib_name(p) for c, p in cmds if c == LC_ID_DYLIB] == ["@rpath/libgearfmu.dylib"]
-    assert LC_BUILD_VERSION in kinds
+    # The minimum macOS: LC_BUILD_VERSION, or LC_VERSION_MIN_MACOSX for targets older than 10.14
+    # (x86_64: Rust's default is 10.12).
+    assert LC_BUILD_VERSION in kinds or LC_VERSION_MIN_MACOSX in kinds
     if platform == "aarch64-darwin":
         assert LC_CODE_SIGNATURE in kinds, "arm64 code must be signed (ad hoc) to load on macOS"
 
