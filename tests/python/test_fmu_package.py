@@ -1,5 +1,5 @@
 """What is inside every dist/*.fmu (issue 10): linux64 and win64 binaries that export the fmi2*
-functions and nothing else, a win64 DLL that imports system DLLs only, an identifiable and
+and fmi3* functions and nothing else, a win64 DLL that imports system DLLs only, an identifiable and
 reproducible archive, a documentation page that renders, and the icon."""
 import datetime
 import io
@@ -13,6 +13,7 @@ import tomllib
 import xml.etree.ElementTree as ET
 import zipfile
 
+import fmpy
 import numpy as np
 import pytest
 from conftest import ROOT
@@ -40,6 +41,10 @@ FMI2 = {
     "fmi2SetTime", "fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2GetEventIndicators",
     "fmi2GetContinuousStates", "fmi2GetNominalsOfContinuousStates",
 }
+# The FMI 3.0 functions, as fmi3Functions.h (shipped with fmpy) names them: the same library
+# serves the FMI 3.0 FMUs of dist/fmi3.
+FMI3 = set(re.findall(r"#define\s+(fmi3\w+)\s+fmi3FullName\(",
+                      (pathlib.Path(fmpy.__file__).parent / "c-code" / "fmi3Functions.h").read_text()))
 # DLLs every Windows (7 and later) has; no compiler runtime (libgcc_s, libwinpthread, libstdc++).
 SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "msvcrt.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll",
                "bcrypt.dll", "bcryptprimitives.dll", "ucrtbase.dll", "user32.dll", "shell32.dll", "ole32.dll"}
@@ -82,17 +87,20 @@ def test_fmu_holds_linux64_and_win64(fmu):
 
 
 @pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
-def test_shared_libraries_export_fmi2_functions_only(fmu, extracted):
+def test_shared_libraries_export_the_fmi_functions_only(fmu, extracted):
+    """The 44 FMI 2.0 functions, the 75 of FMI 3.0 (the binary is shared with dist/fmi3), and
+    nothing else."""
+    assert len(FMI3) == 75
     name = model_name(fmu)
     so = extracted[fmu.stem] / "binaries" / "linux64" / f"{name}.so"
     nm = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
     so_syms = {line.split()[-1] for line in nm.splitlines() if line.strip()}
-    assert so_syms == FMI2, f"extra: {sorted(so_syms - FMI2)}, missing: {sorted(FMI2 - so_syms)}"
+    assert so_syms == FMI2 | FMI3, f"extra: {sorted(so_syms - FMI2 - FMI3)}, missing: {sorted((FMI2 | FMI3) - so_syms)}"
     dll = extracted[fmu.stem] / "binaries" / "win64" / f"{name}.dll"
     dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(dll)], capture_output=True, text=True, check=True).stdout
     table = dump.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     dll_syms = set(re.findall(r"^\s*\[\s*\d+\]\s+(\S+)$", table, re.M))
-    assert dll_syms == FMI2, f"extra: {sorted(dll_syms - FMI2)}, missing: {sorted(FMI2 - dll_syms)}"
+    assert dll_syms == FMI2 | FMI3, f"extra: {sorted(dll_syms - FMI2 - FMI3)}, missing: {sorted((FMI2 | FMI3) - dll_syms)}"
 
 
 @pytest.mark.parametrize("fmu", DIST, ids=lambda p: p.stem)
