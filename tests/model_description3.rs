@@ -302,6 +302,12 @@ fn check_model<M: Model>() {
             Causality::Output => "output",
         };
         assert_eq!(x.attrs["causality"], causality, "{}", v.name);
+        assert_eq!(
+            x.attrs.get("intermediateUpdate").map(String::as_str),
+            (first.causality == Causality::Output).then_some("true"),
+            "{}: outputs can be read in Intermediate Update Mode",
+            v.name
+        );
         if first.kind == Kind::String {
             let starts: Vec<&str> = v
                 .elements

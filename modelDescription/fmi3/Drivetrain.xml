@@ -86,37 +86,37 @@
     <Float64 name="load.tau" valueReference="1" description="torque the outside applies to the driven machine (added to the load law; read with load.coupling = 1)" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="motor.voltageScale" valueReference="2" description="supply voltage / V_rated (soft starter), &gt;= 0" causality="input" variability="continuous" unit="1" min="0.0" max="100.0" start="1.0"/>
     <Float64 name="motor.frequencyScale" valueReference="3" description="supply frequency / f_rated (VFD), &gt; 0" causality="input" variability="continuous" unit="1" min="1e-6" max="100.0" start="1.0"/>
-    <Float64 name="motor.phi" valueReference="4" description="motor rotor angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="motor.w" valueReference="5" description="motor rotor speed" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="motor.a" valueReference="6" description="motor rotor acceleration" causality="output" variability="continuous" unit="rad/s2"/>
-    <Float64 name="motor.tau_el" valueReference="7" description="air-gap (electromagnetic) torque (0 with motorModel = 2)" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="motor.i_s" valueReference="8" description="stator current amplitude (0 with motorModel = 2)" causality="output" variability="continuous" unit="A"/>
-    <Float64 name="motor.slip" valueReference="9" description="(w_sync - w)/w_sync (0 with motorModel = 2)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="load.phi" valueReference="10" description="driven machine angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="load.w" valueReference="11" description="driven machine speed" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="load.a" valueReference="12" description="driven machine acceleration" causality="output" variability="continuous" unit="rad/s2"/>
-    <Float64 name="load.tau_law" valueReference="13" description="torque of the load law on the driven machine" causality="output" variability="continuous" unit="N.m"/>
-    <Int32 name="solver.steps" valueReference="14" description="accepted internal solver steps" causality="output" variability="discrete"/>
-    <Int32 name="solver.rhsEvaluations" valueReference="15" description="right-hand-side evaluations" causality="output" variability="discrete"/>
-    <Float64 name="stage.force" valueReference="16" description="mesh force on the line of action" causality="output" variability="continuous" unit="N">
+    <Float64 name="motor.phi" valueReference="4" description="motor rotor angle" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
+    <Float64 name="motor.w" valueReference="5" description="motor rotor speed" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s"/>
+    <Float64 name="motor.a" valueReference="6" description="motor rotor acceleration" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s2"/>
+    <Float64 name="motor.tau_el" valueReference="7" description="air-gap (electromagnetic) torque (0 with motorModel = 2)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Float64 name="motor.i_s" valueReference="8" description="stator current amplitude (0 with motorModel = 2)" causality="output" variability="continuous" intermediateUpdate="true" unit="A"/>
+    <Float64 name="motor.slip" valueReference="9" description="(w_sync - w)/w_sync (0 with motorModel = 2)" causality="output" variability="continuous" intermediateUpdate="true" unit="1"/>
+    <Float64 name="load.phi" valueReference="10" description="driven machine angle" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
+    <Float64 name="load.w" valueReference="11" description="driven machine speed" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s"/>
+    <Float64 name="load.a" valueReference="12" description="driven machine acceleration" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s2"/>
+    <Float64 name="load.tau_law" valueReference="13" description="torque of the load law on the driven machine" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Int32 name="solver.steps" valueReference="14" description="accepted internal solver steps" causality="output" variability="discrete" intermediateUpdate="true"/>
+    <Int32 name="solver.rhsEvaluations" valueReference="15" description="right-hand-side evaluations" causality="output" variability="discrete" intermediateUpdate="true"/>
+    <Float64 name="stage.force" valueReference="16" description="mesh force on the line of action" causality="output" variability="continuous" intermediateUpdate="true" unit="N">
       <Dimension start="8"/>
     </Float64>
-    <Float64 name="stage.delta" valueReference="17" description="mesh deflection rb_a*phi_a - rb_b*phi_b" causality="output" variability="continuous" unit="m">
+    <Float64 name="stage.delta" valueReference="17" description="mesh deflection rb_a*phi_a - rb_b*phi_b" causality="output" variability="continuous" intermediateUpdate="true" unit="m">
       <Dimension start="8"/>
     </Float64>
-    <Int32 name="stage.contact" valueReference="18" description="1 drive flank, 0 gap, -1 back flank" causality="output" variability="discrete">
+    <Int32 name="stage.contact" valueReference="18" description="1 drive flank, 0 gap, -1 back flank" causality="output" variability="discrete" intermediateUpdate="true">
       <Dimension start="8"/>
     </Int32>
-    <Float64 name="stage.tau" valueReference="19" description="dynamic torque the mesh applies to the wheel, rb_b*F" causality="output" variability="continuous" unit="N.m">
+    <Float64 name="stage.tau" valueReference="19" description="dynamic torque the mesh applies to the wheel, rb_b*F" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m">
       <Dimension start="8"/>
     </Float64>
-    <Float64 name="shaft.tau_a" valueReference="48" description="torque the shaft applies to the body at its end a (motor side)" causality="output" variability="continuous" unit="N.m">
+    <Float64 name="shaft.tau_a" valueReference="48" description="torque the shaft applies to the body at its end a (motor side)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m">
       <Dimension start="9"/>
     </Float64>
-    <Float64 name="shaft.tau_b" valueReference="49" description="torque the shaft applies to the body at its end b (load side)" causality="output" variability="continuous" unit="N.m">
+    <Float64 name="shaft.tau_b" valueReference="49" description="torque the shaft applies to the body at its end b (load side)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m">
       <Dimension start="9"/>
     </Float64>
-    <Float64 name="natural_frequency" valueReference="66" description="undamped natural frequency of the linearised drive (0 if the drive has fewer), mode 1..16" causality="output" variability="continuous" unit="Hz">
+    <Float64 name="natural_frequency" valueReference="66" description="undamped natural frequency of the linearised drive (0 if the drive has fewer), mode 1..16" causality="output" variability="continuous" intermediateUpdate="true" unit="Hz">
       <Dimension start="16"/>
     </Float64>
     <Int32 name="n" valueReference="82" description="number of gear stages, 1..8" causality="parameter" variability="fixed" initial="exact" min="1" max="8" start="4"/>
@@ -367,12 +367,12 @@
     <Float64 name="motor.c" valueReference="992" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="motor.c_rate" valueReference="993" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
     <Float64 name="motor.Zc" valueReference="994" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="motor.tau_line" valueReference="995" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="motor.tau_line" valueReference="995" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
     <Enumeration name="load.coupling" valueReference="996" description="coupling of the flange (TLM: the wave, its slope and the impedance of a line instead of a torque)" causality="parameter" variability="fixed" initial="exact" declaredType="Coupling" start="1"/>
     <Float64 name="load.c" valueReference="997" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="load.c_rate" valueReference="998" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
     <Float64 name="load.Zc" valueReference="999" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="load.tau_line" valueReference="1000" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="load.tau_line" valueReference="1000" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
     <Float64 name="state.phi_0" valueReference="1001" description="motor rotor angle" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1.0"/>
     <Float64 name="state.w_0" valueReference="1002" description="motor rotor speed" causality="local" variability="continuous" initial="calculated" unit="rad/s" nominal="100.0"/>
     <Float64 name="state.q[1]" valueReference="1003" description="relative coordinate of the connection left of this degree of freedom: shaft twist [rad] or mesh deflection rb_a phi_k - rb_b phi_k+1 [m] (0 if unused)" causality="local" variability="continuous" initial="calculated" nominal="1e-5"/>

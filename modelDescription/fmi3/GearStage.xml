@@ -67,24 +67,24 @@
     <Float64 name="time" valueReference="184" description="simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="flange_a.tau" valueReference="0" description="torque the outside applies to the pinion" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="flange_b.tau" valueReference="1" description="torque the outside applies to the wheel" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="flange_a.phi" valueReference="2" description="pinion angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="flange_b.phi" valueReference="3" description="wheel angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="flange_a.w" valueReference="4" description="pinion speed" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="flange_b.w" valueReference="5" description="wheel speed" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="flange_a.a" valueReference="6" description="pinion acceleration" causality="output" variability="continuous" unit="rad/s2"/>
-    <Float64 name="flange_b.a" valueReference="7" description="wheel acceleration" causality="output" variability="continuous" unit="rad/s2"/>
-    <Float64 name="mesh.delta" valueReference="8" description="mesh deflection rb_a*phi_a - rb_b*phi_b" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="mesh.te" valueReference="9" description="static transmission error e" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="mesh.force" valueReference="10" description="mesh force on the line of action" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="mesh.k" valueReference="11" description="current mesh stiffness" causality="output" variability="continuous" unit="N/m"/>
-    <Float64 name="energy.stored" valueReference="12" description="kinetic + mesh spring energy (+ bearing energy with flexible bearings)" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="energy.dissipated" valueReference="13" description="energy dissipated by mesh damping (+ bearing damping with flexible bearings)" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="energy.input" valueReference="14" description="work of the flange torques" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="energy.excitation" valueReference="15" description="work of transmission error, stiffness and backlash variation" causality="output" variability="continuous" unit="J"/>
-    <Int32 name="mesh.contact" valueReference="16" description="1 drive flank, 0 gap, -1 back flank" causality="output" variability="discrete"/>
-    <Int32 name="mesh.impacts" valueReference="17" description="count of contact onsets" causality="output" variability="discrete"/>
-    <Int32 name="solver.steps" valueReference="18" description="accepted internal solver steps" causality="output" variability="discrete"/>
-    <Int32 name="solver.rhsEvaluations" valueReference="19" description="right-hand-side evaluations" causality="output" variability="discrete"/>
+    <Float64 name="flange_a.phi" valueReference="2" description="pinion angle" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
+    <Float64 name="flange_b.phi" valueReference="3" description="wheel angle" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
+    <Float64 name="flange_a.w" valueReference="4" description="pinion speed" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s"/>
+    <Float64 name="flange_b.w" valueReference="5" description="wheel speed" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s"/>
+    <Float64 name="flange_a.a" valueReference="6" description="pinion acceleration" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s2"/>
+    <Float64 name="flange_b.a" valueReference="7" description="wheel acceleration" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s2"/>
+    <Float64 name="mesh.delta" valueReference="8" description="mesh deflection rb_a*phi_a - rb_b*phi_b" causality="output" variability="continuous" intermediateUpdate="true" unit="m"/>
+    <Float64 name="mesh.te" valueReference="9" description="static transmission error e" causality="output" variability="continuous" intermediateUpdate="true" unit="m"/>
+    <Float64 name="mesh.force" valueReference="10" description="mesh force on the line of action" causality="output" variability="continuous" intermediateUpdate="true" unit="N"/>
+    <Float64 name="mesh.k" valueReference="11" description="current mesh stiffness" causality="output" variability="continuous" intermediateUpdate="true" unit="N/m"/>
+    <Float64 name="energy.stored" valueReference="12" description="kinetic + mesh spring energy (+ bearing energy with flexible bearings)" causality="output" variability="continuous" intermediateUpdate="true" unit="J"/>
+    <Float64 name="energy.dissipated" valueReference="13" description="energy dissipated by mesh damping (+ bearing damping with flexible bearings)" causality="output" variability="continuous" intermediateUpdate="true" unit="J"/>
+    <Float64 name="energy.input" valueReference="14" description="work of the flange torques" causality="output" variability="continuous" intermediateUpdate="true" unit="J"/>
+    <Float64 name="energy.excitation" valueReference="15" description="work of transmission error, stiffness and backlash variation" causality="output" variability="continuous" intermediateUpdate="true" unit="J"/>
+    <Int32 name="mesh.contact" valueReference="16" description="1 drive flank, 0 gap, -1 back flank" causality="output" variability="discrete" intermediateUpdate="true"/>
+    <Int32 name="mesh.impacts" valueReference="17" description="count of contact onsets" causality="output" variability="discrete" intermediateUpdate="true"/>
+    <Int32 name="solver.steps" valueReference="18" description="accepted internal solver steps" causality="output" variability="discrete" intermediateUpdate="true"/>
+    <Int32 name="solver.rhsEvaluations" valueReference="19" description="right-hand-side evaluations" causality="output" variability="discrete" intermediateUpdate="true"/>
     <Float64 name="J_a" valueReference="20" description="pinion inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-12" max="1000000000000.0" start="0.0011"/>
     <Float64 name="J_b" valueReference="21" description="wheel inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="1e-12" max="1000000000000.0" start="1.12"/>
     <Float64 name="rb_a" valueReference="22" description="pinion base radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="1e-6" max="100.0" start="0.0328892417275068"/>
@@ -125,10 +125,10 @@
     <Float64 name="te.phase" valueReference="77" description="phase of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="8"/>
     </Float64>
-    <Float64 name="mesh.x" valueReference="85" description="relative displacement x = delta - e" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="mesh.xdot" valueReference="86" description="relative speed x&apos; = delta&apos; - e&apos;" causality="output" variability="continuous" unit="m/s"/>
-    <Float64 name="mesh.te_rate" valueReference="87" description="transmission error rate e&apos;" causality="output" variability="continuous" unit="m/s"/>
-    <Float64 name="mesh.phase" valueReference="88" description="mesh phase z_a*theta + phase0 (unwrapped)" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="mesh.x" valueReference="85" description="relative displacement x = delta - e" causality="output" variability="continuous" intermediateUpdate="true" unit="m"/>
+    <Float64 name="mesh.xdot" valueReference="86" description="relative speed x&apos; = delta&apos; - e&apos;" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="mesh.te_rate" valueReference="87" description="transmission error rate e&apos;" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="mesh.phase" valueReference="88" description="mesh phase z_a*theta + phase0 (unwrapped)" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
     <Float64 name="ddelta_start" valueReference="89" description="initial mesh deflection rate delta&apos; (unless startInEquilibrium)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10000.0" max="10000.0" start="0.0"/>
     <Enumeration name="solver.method" valueReference="90" description="Runge-Kutta pair of the internal solver" causality="parameter" variability="fixed" initial="exact" declaredType="Method" start="1"/>
     <Boolean name="mesh.stiffnessFromGeometry" valueReference="91" description="take the mesh stiffness from the gear geometry (ISO 6336-1 method B): k_mean = c_gamma_alpha*b (models 1, 2); k_min = c&apos;*b, k_max = 1.75*c&apos;*b and the contact ratio from the tip circles (models 3, 4); refused with model 5, no effect on model 6 (the geometry is still validated)" causality="parameter" variability="fixed" initial="exact" start="false"/>
@@ -153,10 +153,10 @@
     <Float64 name="bearing_b.c" valueReference="106" description="wheel bearing stiffness along the line of action" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" max="100000000000000.0" start="1000000000.0"/>
     <Float64 name="bearing_b.d" valueReference="107" description="wheel bearing damping" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000000.0" start="8900.0"/>
     <Float64 name="bearing_b.m" valueReference="108" description="mass moving with the wheel centre" causality="parameter" variability="fixed" initial="exact" unit="kg" min="1e-9" max="1000000000.0" start="49.6"/>
-    <Float64 name="bearing_a.force" valueReference="109" description="force the pinion bearing carries, c y1 + d y1&apos; (0 with rigid bearings)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="bearing_a.y" valueReference="110" description="pinion centre displacement y1 along the line of action" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="bearing_b.force" valueReference="111" description="force the wheel bearing carries, c y2 + d y2&apos;" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="bearing_b.y" valueReference="112" description="wheel centre displacement y2 along the line of action" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="bearing_a.force" valueReference="109" description="force the pinion bearing carries, c y1 + d y1&apos; (0 with rigid bearings)" causality="output" variability="continuous" intermediateUpdate="true" unit="N"/>
+    <Float64 name="bearing_a.y" valueReference="110" description="pinion centre displacement y1 along the line of action" causality="output" variability="continuous" intermediateUpdate="true" unit="m"/>
+    <Float64 name="bearing_b.force" valueReference="111" description="force the wheel bearing carries, c y2 + d y2&apos;" causality="output" variability="continuous" intermediateUpdate="true" unit="N"/>
+    <Float64 name="bearing_b.y" valueReference="112" description="wheel centre displacement y2 along the line of action" causality="output" variability="continuous" intermediateUpdate="true" unit="m"/>
     <Enumeration name="mesh.dampingModel" valueReference="113" description="contact damping law" causality="parameter" variability="fixed" initial="exact" declaredType="DampingModel" start="1"/>
     <Float64 name="mesh.k1" valueReference="114" description="linear tooth-material damping in contact, added to mesh.d (damping models 1 to 3)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="mesh.k2" valueReference="115" description="quadratic tooth-material damping in contact: 3/2*k2*v^2*sgn(v) (damping models 1 to 3)" causality="parameter" variability="fixed" initial="exact" unit="N.s2/m2" min="0.0" max="1000000000000000.0" start="0.0"/>
@@ -185,18 +185,18 @@
     <Int32 name="backlash.seed" valueReference="141" description="seed of the random backlash generator (PCG-64)" causality="parameter" variability="fixed" initial="exact" min="-2147483648" max="2147483647" start="1"/>
     <Float64 name="backlash.noiseStep" valueReference="142" description="time grid of the exactly discretized random backlash (cubic Hermite in between)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" max="1000.0" start="0.0001"/>
     <Float64 name="backlash.wearRate" valueReference="143" description="wear: growth of the total backlash per mesh cycle (&gt;= 0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" max="0.01" start="0.0"/>
-    <Float64 name="backlash.current" valueReference="144" description="current total backlash 2*b(t) (b0 + wear + harmonics + random part, &gt;= 0)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="backlash.random" valueReference="145" description="random part e_r of the backlash" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="backlash.current" valueReference="144" description="current total backlash 2*b(t) (b0 + wear + harmonics + random part, &gt;= 0)" causality="output" variability="continuous" intermediateUpdate="true" unit="m"/>
+    <Float64 name="backlash.random" valueReference="145" description="random part e_r of the backlash" causality="output" variability="continuous" intermediateUpdate="true" unit="m"/>
     <Enumeration name="flange_a.coupling" valueReference="146" description="coupling of the flange (TLM: the wave, its slope and the impedance of a line instead of a torque)" causality="parameter" variability="fixed" initial="exact" declaredType="Coupling" start="1"/>
     <Float64 name="flange_a.c" valueReference="147" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="flange_a.c_rate" valueReference="148" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
     <Float64 name="flange_a.Zc" valueReference="149" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="flange_a.tau_line" valueReference="150" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="flange_a.tau_line" valueReference="150" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
     <Enumeration name="flange_b.coupling" valueReference="151" description="coupling of the flange (TLM: the wave, its slope and the impedance of a line instead of a torque)" causality="parameter" variability="fixed" initial="exact" declaredType="Coupling" start="1"/>
     <Float64 name="flange_b.c" valueReference="152" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="flange_b.c_rate" valueReference="153" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
     <Float64 name="flange_b.Zc" valueReference="154" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="flange_b.tau_line" valueReference="155" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="flange_b.tau_line" valueReference="155" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
     <Float64 name="state.phi_a" valueReference="156" description="pinion angle relative to the start rotation phi_a0 + w_a0*(t - t0)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.0001"/>
     <Float64 name="state.w_a" valueReference="157" description="pinion speed relative to the start speed w_a0" causality="local" variability="continuous" initial="calculated" unit="rad/s" nominal="0.01"/>
     <Float64 name="state.delta" valueReference="158" description="mesh deflection rb_a*phi_a - rb_b*phi_b along the line of action" causality="local" variability="continuous" initial="calculated" unit="m" nominal="1e-5"/>

@@ -37,12 +37,12 @@
     <Float64 name="flange.tau" valueReference="0" description="torque the outside (load) applies to the rotor" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="voltageScale" valueReference="1" description="supply voltage / V_rated (soft starter), &gt;= 0" causality="input" variability="continuous" unit="1" min="0.0" max="100.0" start="1.0"/>
     <Float64 name="frequencyScale" valueReference="2" description="supply frequency / f_rated (VFD), &gt; 0" causality="input" variability="continuous" unit="1" min="1e-6" max="100.0" start="1.0"/>
-    <Float64 name="flange.phi" valueReference="3" description="rotor angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="flange.w" valueReference="4" description="rotor speed" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="flange.a" valueReference="5" description="rotor acceleration" causality="output" variability="continuous" unit="rad/s2"/>
-    <Float64 name="tau_el" valueReference="6" description="air-gap (electromagnetic) torque" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="i_s" valueReference="7" description="stator current amplitude (peak phase current)" causality="output" variability="continuous" unit="A"/>
-    <Float64 name="slip" valueReference="8" description="(w_sync - w)/w_sync" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="flange.phi" valueReference="3" description="rotor angle" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
+    <Float64 name="flange.w" valueReference="4" description="rotor speed" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s"/>
+    <Float64 name="flange.a" valueReference="5" description="rotor acceleration" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s2"/>
+    <Float64 name="tau_el" valueReference="6" description="air-gap (electromagnetic) torque" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Float64 name="i_s" valueReference="7" description="stator current amplitude (peak phase current)" causality="output" variability="continuous" intermediateUpdate="true" unit="A"/>
+    <Float64 name="slip" valueReference="8" description="(w_sync - w)/w_sync" causality="output" variability="continuous" intermediateUpdate="true" unit="1"/>
     <Float64 name="Rs" valueReference="9" description="stator resistance" causality="parameter" variability="fixed" initial="exact" unit="Ohm" min="1e-9" max="1000000.0" start="0.262"/>
     <Float64 name="Rr" valueReference="10" description="rotor resistance referred to the stator" causality="parameter" variability="fixed" initial="exact" unit="Ohm" min="1e-9" max="1000000.0" start="0.187"/>
     <Float64 name="Ls_sigma" valueReference="11" description="stator leakage inductance" causality="parameter" variability="fixed" initial="exact" unit="H" min="1e-9" max="1000.0" start="0.0031990143561470966"/>
@@ -60,7 +60,7 @@
     <Float64 name="flange.c" valueReference="23" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="flange.c_rate" valueReference="24" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
     <Float64 name="flange.Zc" valueReference="25" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="flange.tau_line" valueReference="26" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="flange.tau_line" valueReference="26" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
     <Float64 name="state.psi_qs" valueReference="27" description="stator flux linkage, q axis (synchronous frame)" causality="local" variability="continuous" initial="calculated" unit="Wb" nominal="10.0"/>
     <Float64 name="state.psi_ds" valueReference="28" description="stator flux linkage, d axis" causality="local" variability="continuous" initial="calculated" unit="Wb" nominal="10.0"/>
     <Float64 name="state.psi_qr" valueReference="29" description="rotor flux linkage, q axis" causality="local" variability="continuous" initial="calculated" unit="Wb" nominal="10.0"/>

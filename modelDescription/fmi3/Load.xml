@@ -37,10 +37,10 @@
     <Float64 name="time" valueReference="25" description="simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="flange.tau" valueReference="0" description="torque the outside (drive shaft) applies to the load rotor" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="tau_ext" valueReference="1" description="extra torque on the rotor, added to the law" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="flange.phi" valueReference="2" description="rotor angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="flange.w" valueReference="3" description="rotor speed" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="flange.a" valueReference="4" description="rotor acceleration" causality="output" variability="continuous" unit="rad/s2"/>
-    <Float64 name="tau_load" valueReference="5" description="torque of the load law plus tau_ext on the rotor" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="flange.phi" valueReference="2" description="rotor angle" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
+    <Float64 name="flange.w" valueReference="3" description="rotor speed" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s"/>
+    <Float64 name="flange.a" valueReference="4" description="rotor acceleration" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s2"/>
+    <Float64 name="tau_load" valueReference="5" description="torque of the load law plus tau_ext on the rotor" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
     <Enumeration name="law" valueReference="6" description="load torque law" causality="parameter" variability="fixed" initial="exact" declaredType="Law" start="2"/>
     <Float64 name="tau0" valueReference="7" description="constant torque (law 1), plateau (law 2)" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="-140000.0"/>
     <Float64 name="t_ramp" valueReference="8" description="time at which the ramp reaches tau0 (law 2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="10000000000.0" start="0.5"/>
@@ -57,7 +57,7 @@
     <Float64 name="flange.c" valueReference="17" description="TLM: wave torque arriving from the line at the start of the communication step" causality="input" variability="continuous" unit="N.m" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="flange.c_rate" valueReference="18" description="TLM: slope of the arriving wave over the communication step (0 if unconnected: the wave held at c)" causality="input" variability="continuous" unit="N.m/s" min="-1e18" max="1e18" start="0.0"/>
     <Float64 name="flange.Zc" valueReference="19" description="TLM: characteristic impedance of the line" causality="input" variability="continuous" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
-    <Float64 name="flange.tau_line" valueReference="20" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="flange.tau_line" valueReference="20" description="torque the outside applies to the flange: tau (torque coupling) or the line&apos;s c + c_rate*(t - t_step) - Zc*w (TLM; between steps where the last step ended, until the flange&apos;s c, c_rate or Zc is set)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
     <Float64 name="state.phi" valueReference="21" description="rotor angle" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1.0"/>
     <Float64 name="state.w" valueReference="22" description="rotor speed" causality="local" variability="continuous" initial="calculated" unit="rad/s" nominal="100.0"/>
     <Float64 name="der(state.phi)" valueReference="23" description="time derivative of state.phi" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="21"/>

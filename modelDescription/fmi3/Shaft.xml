@@ -39,13 +39,13 @@
     <Float64 name="flange_a.w" valueReference="1" description="speed of end a" causality="input" variability="continuous" unit="rad/s" min="-1000000.0" max="1000000.0" start="0.0"/>
     <Float64 name="flange_b.phi" valueReference="2" description="angle of end b" causality="input" variability="continuous" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     <Float64 name="flange_b.w" valueReference="3" description="speed of end b" causality="input" variability="continuous" unit="rad/s" min="-1000000.0" max="1000000.0" start="0.0"/>
-    <Float64 name="flange_a.tau" valueReference="4" description="torque the shaft applies at end a" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="flange_b.tau" valueReference="5" description="torque the shaft applies at end b" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="twist" valueReference="6" description="phi_b - phi_a" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="tau_mid" valueReference="7" description="internal torque at mid-length" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="energy.stored" valueReference="8" description="strain (+ kinetic, model 2) energy of the shaft" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="energy.dissipated" valueReference="9" description="energy dissipated by the damping d" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="energy.input" valueReference="10" description="work done on the shaft at its ends" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="flange_a.tau" valueReference="4" description="torque the shaft applies at end a" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Float64 name="flange_b.tau" valueReference="5" description="torque the shaft applies at end b" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Float64 name="twist" valueReference="6" description="phi_b - phi_a" causality="output" variability="continuous" intermediateUpdate="true" unit="rad"/>
+    <Float64 name="tau_mid" valueReference="7" description="internal torque at mid-length" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Float64 name="energy.stored" valueReference="8" description="strain (+ kinetic, model 2) energy of the shaft" causality="output" variability="continuous" intermediateUpdate="true" unit="J"/>
+    <Float64 name="energy.dissipated" valueReference="9" description="energy dissipated by the damping d" causality="output" variability="continuous" intermediateUpdate="true" unit="J"/>
+    <Float64 name="energy.input" valueReference="10" description="work done on the shaft at its ends" causality="output" variability="continuous" intermediateUpdate="true" unit="J"/>
     <Enumeration name="shaftModel" valueReference="11" description="shaft model" causality="parameter" variability="fixed" initial="exact" declaredType="ShaftModel" start="1"/>
     <Float64 name="c" valueReference="12" description="torsional stiffness (model 1)" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="0.0" max="100000000000000.0" start="795215.6404399165"/>
     <Float64 name="d" valueReference="13" description="material damping between the ends (c_l of the wave-method paper)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" max="1000000000000.0" start="0.0"/>
@@ -57,12 +57,12 @@
     <Int32 name="waveCells" valueReference="19" description="cells per travel time of the wave line, 2..100000 (Drivetrain: below 8 taken as 8); 0: automatic, the Shaft T_d/(4h) for its first step h, the Drivetrain 32 (model 2, torque coupling)" causality="parameter" variability="fixed" initial="exact" min="0" max="100000" start="0"/>
     <Enumeration name="coupling" valueReference="20" description="coupling to the flanges at the ends" causality="parameter" variability="fixed" initial="exact" declaredType="Coupling" start="1"/>
     <Float64 name="tlmDelay" valueReference="21" description="TLM with shaftModel 1: delay T of the TLM spring (impedance c*T, parasitic inertia c*T^2), at least twice the first communication step; 0: exactly that" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="10000000000.0" start="0.0"/>
-    <Float64 name="flange_a.c" valueReference="22" description="TLM: wave arriving at end a at the start of the coming communication step (the flange applies c + c_rate*(t - t_step) - Zc*w)" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="flange_a.c_rate" valueReference="23" description="TLM: slope over the coming communication step of the wave arriving at end a" causality="output" variability="continuous" unit="N.m/s"/>
-    <Float64 name="flange_a.Zc" valueReference="24" description="TLM: impedance at end a (line impedance + d)" causality="output" variability="continuous" unit="N.m.s/rad"/>
-    <Float64 name="flange_b.c" valueReference="25" description="TLM: wave arriving at end b at the start of the coming communication step" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="flange_b.c_rate" valueReference="26" description="TLM: slope of the wave arriving at end b" causality="output" variability="continuous" unit="N.m/s"/>
-    <Float64 name="flange_b.Zc" valueReference="27" description="TLM: impedance at end b" causality="output" variability="continuous" unit="N.m.s/rad"/>
+    <Float64 name="flange_a.c" valueReference="22" description="TLM: wave arriving at end a at the start of the coming communication step (the flange applies c + c_rate*(t - t_step) - Zc*w)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Float64 name="flange_a.c_rate" valueReference="23" description="TLM: slope over the coming communication step of the wave arriving at end a" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m/s"/>
+    <Float64 name="flange_a.Zc" valueReference="24" description="TLM: impedance at end a (line impedance + d)" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m.s/rad"/>
+    <Float64 name="flange_b.c" valueReference="25" description="TLM: wave arriving at end b at the start of the coming communication step" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m"/>
+    <Float64 name="flange_b.c_rate" valueReference="26" description="TLM: slope of the wave arriving at end b" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m/s"/>
+    <Float64 name="flange_b.Zc" valueReference="27" description="TLM: impedance at end b" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m.s/rad"/>
     <Boolean name="tlmSlope" valueReference="28" description="TLM: exchange the waves with their slopes (connect flange_x.c_rate to the flanges&apos; c_rate: second order, higher without damper); false: held at their means over each step (c and Zc only: second order without damper, first with)" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Float64 name="state.E_input" valueReference="29" description="work done on the shaft by its ends (energy.input)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1000.0"/>
     <Float64 name="state.E_dissipated" valueReference="30" description="energy dissipated by the damper d (energy.dissipated)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1000.0"/>

@@ -205,6 +205,11 @@ fn write_variable<M: Model>(s: &mut String, v: &Var3, types: &[EnumerationType])
             if first.causality == Causality::Parameter {
                 attr(s, "initial", "exact");
             }
+            // Outputs can be read in Intermediate Update Mode, at the solver's internal steps
+            // (what `requiredIntermediateVariables` may ask for).
+            if first.causality == Causality::Output {
+                attr(s, "intermediateUpdate", "true");
+            }
             match v.ty {
                 Type3::Float64 => {
                     if !first.unit.is_empty() {
