@@ -22,7 +22,8 @@
 //! number: "cosine coefficient of harmonic 3" is the element of "cosine coefficient of
 //! harmonic 1..8"). Otherwise its elements stay scalars under their FMI 2.0 names. The Model
 //! Exchange states and derivatives stay scalars (`state.<name>`, `der(state.<name>)`), as the
-//! event indicators (`eventIndicator_<i>`) and the independent variable `time`.
+//! event indicators (`eventIndicator_1` .. `eventIndicator_<nind>`, numbered from 1 like the
+//! model's other indexed names) and the independent variable `time`.
 //!
 //! Value references: a scalar keeps its FMI 2.0 value reference; an array takes the value
 //! reference of its first element; states, derivatives, event indicators and `time` follow
