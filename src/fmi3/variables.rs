@@ -373,6 +373,54 @@ mod tests {
         assert_eq!(split_indices("a[x]"), ("a[x]".to_string(), vec![]));
     }
 
+    /// Rows named `names` (Real parameters in `units`, described by `descriptions`) grouped as
+    /// [`table`] does; the array's dimensions, if they form one.
+    fn grouped(
+        names: &[&'static str],
+        units: &[&'static str],
+        descriptions: &[&'static str],
+    ) -> Option<Vec<usize>> {
+        use crate::models::table::parameter;
+        let vars: Vec<Variable> = names
+            .iter()
+            .zip(units)
+            .zip(descriptions)
+            .enumerate()
+            .map(|(i, ((n, u), d))| {
+                let mut v = parameter(n, Kind::Real, 0.0, u, d);
+                v.vr = i as u32;
+                v
+            })
+            .collect();
+        let members: Vec<Member> = vars
+            .iter()
+            .enumerate()
+            .map(|(row, v)| (row, split_indices(v.name).1))
+            .collect();
+        as_array(&vars, &members).map(|(dims, _)| dims)
+    }
+
+    #[test]
+    fn only_uniform_full_grids_become_arrays() {
+        let d = ["h 1", "h 2", "h 1", "h 2"];
+        let m = ["m"; 4];
+        assert_eq!(
+            grouped(
+                &["s[1].x[1]", "s[1].x[2]", "s[2].x[1]", "s[2].x[2]"],
+                &m,
+                &d
+            ),
+            Some(vec![2, 2])
+        );
+        // A hole in the grid, an index 0, a second unit, a description that is not the stem:
+        // scalars.
+        assert_eq!(grouped(&["x[1]", "x[3]"], &m, &["a", "a"]), None);
+        assert_eq!(grouped(&["x[0]", "x[1]"], &m, &["a", "a"]), None);
+        assert_eq!(grouped(&["x[1]", "x[2]"], &["m", "s"], &["a", "a"]), None);
+        assert_eq!(grouped(&["x[1]", "x[2]"], &m, &["a", "b"]), None);
+        assert_eq!(grouped(&["x[1]"], &m, &["a"]), None);
+    }
+
     #[test]
     fn stem_drops_only_the_element_number() {
         assert_eq!(stem("harmonic 3", 3), "harmonic");
