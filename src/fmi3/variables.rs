@@ -121,6 +121,14 @@ impl Table {
         self.of_core(core).map(|(v, _)| v.vr)
     }
 
+    /// The number of values the variables `vrs` hold together (the `nValues` an
+    /// `fmi3Get*`/`fmi3Set*` call must pass for them), or `None` if one is no variable.
+    pub fn n_values(&self, vrs: &[u32]) -> Option<usize> {
+        vrs.iter()
+            .map(|&vr| self.get(vr).map(|v| v.elements.len()))
+            .sum()
+    }
+
     fn new(vars: Vec<Var3>) -> Table {
         let top = vars.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
         let cores = vars
