@@ -22,7 +22,8 @@
 //! number: "cosine coefficient of harmonic 3" is the element of "cosine coefficient of
 //! harmonic 1..8"). Otherwise its elements stay scalars under their FMI 2.0 names. The Model
 //! Exchange states and derivatives stay scalars (`state.<name>`, `der(state.<name>)`), as the
-//! event indicators (`eventIndicator_<i>`) and the independent variable `time`.
+//! event indicators (`eventIndicator_1` .. `eventIndicator_<nind>`, numbered from 1 like the
+//! model's other indexed names) and the independent variable `time`.
 //!
 //! Value references: a scalar keeps its FMI 2.0 value reference; an array takes the value
 //! reference of its first element; states, derivatives, event indicators and `time` follow
@@ -118,6 +119,14 @@ impl Table {
     /// The FMI 3.0 value reference of the variable holding core value reference `core`.
     pub fn fmi3_vr(&self, core: u32) -> Option<u32> {
         self.of_core(core).map(|(v, _)| v.vr)
+    }
+
+    /// The number of values the variables `vrs` hold together (the `nValues` an
+    /// `fmi3Get*`/`fmi3Set*` call must pass for them), or `None` if one is no variable.
+    pub fn n_values(&self, vrs: &[u32]) -> Option<usize> {
+        vrs.iter()
+            .map(|&vr| self.get(vr).map(|v| v.elements.len()))
+            .sum()
     }
 
     fn new(vars: Vec<Var3>) -> Table {
@@ -370,6 +379,54 @@ mod tests {
         );
         assert_eq!(split_indices("mesh.k"), ("mesh.k".to_string(), vec![]));
         assert_eq!(split_indices("a[x]"), ("a[x]".to_string(), vec![]));
+    }
+
+    /// Rows named `names` (Real parameters in `units`, described by `descriptions`) grouped as
+    /// [`table`] does; the array's dimensions, if they form one.
+    fn grouped(
+        names: &[&'static str],
+        units: &[&'static str],
+        descriptions: &[&'static str],
+    ) -> Option<Vec<usize>> {
+        use crate::models::table::parameter;
+        let vars: Vec<Variable> = names
+            .iter()
+            .zip(units)
+            .zip(descriptions)
+            .enumerate()
+            .map(|(i, ((n, u), d))| {
+                let mut v = parameter(n, Kind::Real, 0.0, u, d);
+                v.vr = i as u32;
+                v
+            })
+            .collect();
+        let members: Vec<Member> = vars
+            .iter()
+            .enumerate()
+            .map(|(row, v)| (row, split_indices(v.name).1))
+            .collect();
+        as_array(&vars, &members).map(|(dims, _)| dims)
+    }
+
+    #[test]
+    fn only_uniform_full_grids_become_arrays() {
+        let d = ["h 1", "h 2", "h 1", "h 2"];
+        let m = ["m"; 4];
+        assert_eq!(
+            grouped(
+                &["s[1].x[1]", "s[1].x[2]", "s[2].x[1]", "s[2].x[2]"],
+                &m,
+                &d
+            ),
+            Some(vec![2, 2])
+        );
+        // A hole in the grid, an index 0, a second unit, a description that is not the stem:
+        // scalars.
+        assert_eq!(grouped(&["x[1]", "x[3]"], &m, &["a", "a"]), None);
+        assert_eq!(grouped(&["x[0]", "x[1]"], &m, &["a", "a"]), None);
+        assert_eq!(grouped(&["x[1]", "x[2]"], &["m", "s"], &["a", "a"]), None);
+        assert_eq!(grouped(&["x[1]", "x[2]"], &m, &["a", "b"]), None);
+        assert_eq!(grouped(&["x[1]"], &m, &["a"]), None);
     }
 
     #[test]
