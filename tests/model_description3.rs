@@ -5,10 +5,10 @@
 //! derivatives point at their states, and the ModelStructure is the FMI 2.0 one in FMI 3.0
 //! value references. The committed files must equal the generator's output.
 use gearfmu::fmi2::model_description::model_description as model_description2;
-use gearfmu::fmi2::registry::{self, Visit};
 use gearfmu::fmi3::model_description::model_description;
 use gearfmu::fmi3::terminals::terminals_and_icons;
 use gearfmu::fmi3::variables::{table_for, Source};
+use gearfmu::fmu::registry::{self, Visit};
 use gearfmu::models::{Causality, Kind, Model};
 use quick_xml::events::Event;
 use quick_xml::Reader;
