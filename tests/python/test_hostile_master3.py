@@ -10,6 +10,7 @@ array, an enumeration, the ME counts, indicator and time) come from each FMU's o
 modelDescription.xml."""
 import math
 import pathlib
+import re
 import shutil
 import subprocess
 
@@ -203,3 +204,17 @@ def test_fmi3_loading_and_unloading_1000_times_leaks_nothing(master, fmu):
     print(f"RSS after 100 cycles {at10} kB, after 1000 {end} kB")
     assert end - at10 < 256, (at10, end)
 
+
+
+@pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
+def test_the_master_knows_every_exported_fmi3_function(fmu):
+    """Every fmi3* symbol the library exports is in the master's function list (looked up,
+    so called by the NULL/foreign-instance sweep or the runs): a new export is covered."""
+    lib, _, _ = unpacked(fmu)
+    nm = subprocess.run(["nm", "-D", "--defined-only", str(lib)], capture_output=True, text=True,
+                        check=True).stdout
+    exported = {line.split()[-1] for line in nm.splitlines() if line.split()[-1].startswith("fmi3")}
+    source = (ROOT / "tests" / "c" / "hostile_master3.c").read_text()
+    known = set(re.findall(r"X\((fmi3\w+)\)", source))
+    assert len(exported) >= 70, exported
+    assert exported <= known, sorted(exported - known)
