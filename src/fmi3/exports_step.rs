@@ -13,12 +13,13 @@
 //! The integrator takes the same internal steps whether it returns early or not
 //! ([`crate::integrator::Stop`]), so a run with early returns equals the plain run.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
+use super::callbacks::NAMES;
 use super::exports::{guard, guard3};
 use super::types::*;
 use crate::fmu::instance::Interface;
 use crate::fmu::logger::Category;
 use crate::fmu::status::*;
-use crate::integrator::Stop;
+use crate::integrator::{Stop, HARD_STEP_CAP};
 
 /// How one part of a step ended.
 #[derive(Default)]
@@ -44,7 +45,8 @@ pub unsafe extern "C" fn fmi3DoStep(
     let target = t + communicationStepSize;
     let mut from = t;
     let mut callback = None;
-    loop {
+    // Each part takes at least one internal step: as many parts as one step may take steps.
+    for _ in 0..HARD_STEP_CAP {
         let mut part = Part::default();
         let s = guard(c, api, |inst, ext| {
             if eventHandlingNeeded.is_null()
@@ -150,4 +152,16 @@ pub unsafe extern "C" fn fmi3DoStep(
         }
         from = part.reached;
     }
+    guard(c, api, |inst, _| {
+        let msg = format!("{api} from t = {t}: {HARD_STEP_CAP} internal steps with intermediate updates only reached t = {from} ({}): the steps are collapsing", NAMES.last_successful_time);
+        inst.logger().log(DISCARD, Category::Warning, &msg);
+        // SAFETY: checked non-NULL by the first part, which returned OK.
+        unsafe {
+            eventHandlingNeeded.write(false);
+            terminateSimulation.write(false);
+            earlyReturn.write(false);
+            lastSuccessfulTime.write(from);
+        }
+        Ok(DISCARD)
+    })
 }

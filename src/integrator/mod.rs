@@ -461,6 +461,12 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
         self.refresh(sys);
     }
 
+    /// Whether the current point is an event at which the mode changed (the last step's
+    /// dense output holds the mode before it).
+    pub fn at_mode_change(&self) -> bool {
+        self.events_here > 0 && self.dense.as_ref().is_some_and(|d| d.mode != self.mode)
+    }
+
     /// Model Exchange: the master's solver sets the time and the state. The mode stays; the
     /// last step's dense output and the next step size are void (a Co-Simulation step after
     /// this, as after a restore, starts afresh from `(t, y)`).
@@ -667,7 +673,11 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
                     self.stats.rhs_evals += 1;
                     self.dense = Some(dense);
                     n_ind = sys.indicators(&new_mode, hi, &y_hi, &mut ind0);
-                    if self.stop != Stop::Never {
+                    // An event that changed nothing (the indicator was a hair below zero on
+                    // the dense output, not on the redone step) is no place to stop at.
+                    if self.stop == Stop::EachStep
+                        || (self.stop == Stop::AtEvent && new_mode != mode)
+                    {
                         break;
                     }
                 }

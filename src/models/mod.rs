@@ -303,7 +303,7 @@ pub fn step_integrated<const N: usize, S>(
 where
     S: Driven + crate::integrator::System<N>,
 {
-    use crate::integrator::{step_budget, IntegrationError, HARD_STEP_CAP};
+    use crate::integrator::{step_budget, IntegrationError, Stop, HARD_STEP_CAP};
     let h = target - now;
     let needed = h / integ.max_step;
     if needed > HARD_STEP_CAP as f64 {
@@ -322,19 +322,33 @@ where
         integ.rollback(sys, now);
     }
     let budget = step_budget(h, integ.max_step, t_fast);
-    let events = integ.stats.events;
     // A TLM port's wave ramps over the whole communication step: its steps never stop early.
-    let stop = integ.stop;
-    if sys.restart_each_step() {
-        integ.stop = crate::integrator::Stop::Never;
+    let stop = if sys.restart_each_step() {
+        Stop::Never
+    } else {
+        integ.stop
+    };
+    // The last internal step of the previous communication step may have run past its end to
+    // a point this step may stop at (an event there, or the step end itself): stop there first.
+    let ahead = integ.t > now && integ.t < target;
+    if !changed
+        && ahead
+        && (stop == Stop::EachStep || (stop == Stop::AtEvent && integ.at_mode_change()))
+    {
+        sys.set_step(None);
+        return Ok(StepEnd::Stopped {
+            t: integ.t,
+            event: integ.at_mode_change(),
+        });
     }
+    let saved = std::mem::replace(&mut integ.stop, stop);
     let advanced = integ.advance(sys, target, changed, budget);
-    integ.stop = stop;
+    integ.stop = saved;
     sys.set_step(None);
     match advanced {
         Ok(()) if integ.t < target => Ok(StepEnd::Stopped {
             t: integ.t,
-            event: integ.stats.events > events,
+            event: integ.at_mode_change(),
         }),
         Ok(()) => Ok(StepEnd::Complete),
         Err(IntegrationError::BudgetExhausted { t: reached, steps }) => Ok(StepEnd::Partial {
