@@ -169,21 +169,33 @@ def start_values(v):
 KIND = {"Float64": "float64", "Int32": "int32", "Int64": "int64", "Enumeration": "int64", "Boolean": "bool"}
 
 
+def fmi3_element(by_name, name2):
+    """The FMI 3 variable and flat (row-major) element index of the FMI 2 variable `name2`: a
+    scalar keeps its name; an indexed scalar (x[i], stage[i].force, stage[i].mesh.k_cos[j])
+    is an element of the FMI 3 array named without its indices (x, stage.force,
+    stage.mesh.k_cos), as the FMI 3 variable table groups them."""
+    if name2 in by_name:
+        return by_name[name2], 0
+    idx = [int(i) for i in re.findall(r"\[(\d+)\]", name2)]
+    v = by_name.get(re.sub(r"\[\d+\]", "", name2))
+    assert v is not None and v.dimensions and idx and len(idx) == len(v.shape), \
+        f"{name2}: no such FMI 3 variable, nor an element of an array"
+    flat = 0
+    for i, d in zip(idx, v.shape):
+        assert 1 <= i <= d, f"{name2}: index out of {v.name}{list(v.shape)}"
+        flat = flat * d + (i - 1)
+    return v, flat
+
+
 def scenario_values(md, scenario, eps=0.0):
-    """{FMI 3 variable: values} for the scenario's start values, named as in FMI 2: a scalar
-    keeps its name, x[i] is element i of the array x (its other elements keep their start
-    values). `eps` changes every Float64 value x the scenario sets to x*(1 + eps)."""
+    """{FMI 3 variable name: (variable, values)} for the scenario's start values, which are
+    named as in FMI 2 (fmi3_element); an array's other elements keep their start values.
+    `eps` changes every Float64 value x the scenario sets to x*(1 + eps)."""
     _, _, sv = read_scenario(scenario)
     by_name = {v.name: v for v in md.modelVariables}
     values = {}
     for k, x in sv.items():
-        if k in by_name:
-            v, i = by_name[k], 0
-        else:
-            m = re.fullmatch(r"(.+)\[(\d+)\]", k)
-            assert m and m.group(1) in by_name, f"{k}: no such FMI 3 variable (nor an array element)"
-            v, i = by_name[m.group(1)], int(m.group(2)) - 1
-            assert v.dimensions and 0 <= i < size(v), f"{k}: not an element of the array {v.name}"
+        v, i = fmi3_element(by_name, k)
         vals = values.setdefault(v.name, (v, start_values(v)))[1]
         vals[i] = float(x) * (1.0 + eps) if v.type == "Float64" else float(x)
     return values
@@ -194,12 +206,15 @@ def outputs(md):
     return [(v, size(v)) for v in md.modelVariables if v.causality == "output" and v.type == "Float64"]
 
 
-def fmi2_names(md):
-    """The FMI 2 names of the output columns (array x of n values: x[1] .. x[n])."""
-    names = []
-    for v, n in outputs(md):
-        names += [v.name] if not v.dimensions else [f"{v.name}[{i + 1}]" for i in range(n)]
-    return names
+def fmi2_names(md, md2):
+    """The FMI 2 names (in the FMI 2 FMU's description md2) of the output columns."""
+    by_name = {v.name: v for v in md.modelVariables}
+    where = {}
+    for v2 in md2.modelVariables:
+        if v2.causality == "output" and v2.type == "Real":
+            v, i = fmi3_element(by_name, v2.name)
+            where[(v.name, i)] = v2.name
+    return [where[(v.name, i)] for v, n in outputs(md) for i in range(n)]
 
 
 def write_plan(path, lib, resources, md, scenario, eps=0.0):
@@ -270,7 +285,7 @@ def test_aarch64_and_windows_agree_with_x86_64_linux(fmu, scenario, masters, tmp
     limit = max(FLOOR, SENS_FACTOR * sens)
     # The x86_64-linux run against fmpy on the FMI 2 FMU of the model (same scenario, outputs).
     fmu2 = ROOT / "dist" / f"{fmu.stem}.fmu"
-    err_fmpy = rel(lin[:, 1:], run_fmpy_simulate(str(fmu2), scenario, fmi2_names(md)))
+    err_fmpy = rel(lin[:, 1:], run_fmpy_simulate(str(fmu2), scenario, fmi2_names(md, read_model_description(str(fmu2)))))
     limits = {"aarch64-linux": AARCH64_TOL if host_has_fma() else limit, "x86_64-windows": limit}
     errs = {}
     for p in ("aarch64-linux", "x86_64-windows"):
