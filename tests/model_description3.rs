@@ -198,6 +198,8 @@ fn check_model<M: Model>() {
     assert_eq!(p.root["variableNamingConvention"], "structured");
     assert_eq!(p.cosim["modelIdentifier"], M::NAME);
     assert_eq!(p.cosim["hasEventMode"], "true");
+    assert_eq!(p.cosim["providesDirectionalDerivatives"], "false");
+    assert_eq!(p.cosim["providesAdjointDerivatives"], "false");
     assert_eq!(p.me.is_some(), nx > 0, "ModelExchange iff ME states");
     if let Some(me) = &p.me {
         assert_eq!(me["modelIdentifier"], M::NAME);

@@ -283,7 +283,6 @@ pub fn model_description<M: Model>() -> String {
     );
     attr(&mut s, "variableNamingConvention", "structured");
     s.push('>');
-    let derivatives = if me { "true" } else { "false" };
     if me {
         s.push_str("\n  <ModelExchange");
         for (k, v) in [
@@ -305,8 +304,10 @@ pub fn model_description<M: Model>() -> String {
         ("canBeInstantiatedOnlyOncePerProcess", "false"),
         ("canGetAndSetFMUState", "true"),
         ("canSerializeFMUState", "true"),
-        ("providesDirectionalDerivatives", derivatives),
-        ("providesAdjointDerivatives", derivatives),
+        // The Jacobians are those of Model Exchange (derivatives and outputs over states and
+        // inputs at the master's states); Co-Simulation instances refuse them, as in FMI 2.0.
+        ("providesDirectionalDerivatives", "false"),
+        ("providesAdjointDerivatives", "false"),
         ("canHandleVariableCommunicationStepSize", "true"),
         ("maxOutputDerivativeOrder", "1"),
         ("providesIntermediateUpdate", "true"),

@@ -170,19 +170,6 @@ def test_every_impact_is_an_early_return(plain, early):
     assert np.array_equal(per_interval, expected), "impacts of the plain run not at early returns"
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "FMU: with mesh.noPulling (the default) a contact onset is often not an early return of its "
-    "own. In rect_rattle 17 of the 28 onsets are reported (early return, mesh.contact 0 -> +-1, "
-    "mesh.impacts + 1) only at the next event, the noPulling Limited -> Full boundary "
-    "mesh.k*g = mesh.d*|mesh.xdot| (g = |mesh.x| - b; ratio 1.000000 in all 17), d/k = 4.36e-6 s or "
-    "7.41e-6 s (k_max, k_min) after the teeth reached the flank; CVODE in ME puts those onsets at "
-    "g = 0. First: fmi3DoStep(0.0038, 1e-4) returns early at lastSuccessfulTime = "
-    "0.003827480187172378 with mesh.x - b = 7.64e-7 m, mesh.xdot = 0.175 m/s, mesh.force = 934 N "
-    "(= 2 k g, the Limited law: in contact since about 0.0038231 s, ME's onset 0.003823136 s), and "
-    "no early return or intermediate update near g = 0. The other 11 onsets land within 2e-18 s, "
-    "every separation within 1.3e-14 s, and with mesh.noPulling = false all 18 onsets within "
-    "1.3e-14 s. The plain run takes the same steps (test (a)), so FMI 2.0 reports the same late "
-    "onsets (mesh.impacts, logEvents)."))
 def test_onset_returns_land_on_the_flank(early):
     """(b), second part: at every contact-onset return ||mesh.x| - b| <= |mesh.xdot| * 1e-12 s
     + 1e-18 m, b = backlash.current / 2 (the model's contact indicator; see the module
