@@ -19,7 +19,7 @@ const INSTANCE_MAGIC: u64 = 0x6765_6172_666d_7533; // "gearfmu3"
 
 /// What an FMI 3.0 instance keeps beside the shared instance.
 pub struct Ext {
-    pub table: &'static Table,
+    pub table: Table,
     /// Co-Simulation: the master handles events in event mode (`eventModeUsed`).
     pub event_mode_used: bool,
     /// Co-Simulation: `fmi3DoStep` may return before the end of the step.
@@ -82,7 +82,7 @@ unsafe fn instantiate(
     interface: Interface,
     env: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
-    ext: impl FnOnce(&'static Table) -> Ext,
+    ext: impl FnOnce(Table) -> Ext,
 ) -> fmi3Instance {
     guard_free(std::ptr::null_mut(), || {
         // SAFETY: the strings are NULL or NUL-terminated (FMI contract).
@@ -298,7 +298,7 @@ macro_rules! getter {
         ) -> fmi3Status {
             let $api = stringify!($fn);
             guard3(c, $api, true, |$inst, ext| {
-                let $table = ext.table;
+                let $table = &ext.table;
                 // SAFETY: the arrays hold nValueReferences and nValues elements (FMI
                 // contract); they are read and written one by one as the call gets to them.
                 let ($vr, $out) = unsafe {
@@ -325,7 +325,7 @@ macro_rules! setter {
         ) -> fmi3Status {
             let $api = stringify!($fn);
             guard(c, $api, |$inst, ext| {
-                let $table = ext.table;
+                let $table = &ext.table;
                 // SAFETY: the arrays hold nValueReferences and nValues elements (FMI
                 // contract); they are read one by one as the call gets to them.
                 let ($vr, $v) = unsafe {
@@ -467,7 +467,7 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
         let mut core_vr = Vec::new();
         let mut core_order = Vec::new();
         for i in 0..vr.len() {
-            let e = values::elements(ext.table, In::from_slice(&[vr.get(i)]), api)?;
+            let e = values::elements(&ext.table, In::from_slice(&[vr.get(i)]), api)?;
             core_order.extend(std::iter::repeat_n(o.get(i), e.len()));
             core_vr.extend(e);
         }

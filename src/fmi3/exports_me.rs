@@ -224,7 +224,7 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     guard(c, api, |inst, ext| {
         // SAFETY: the arrays hold the counts given (FMI contract).
         let (u, k) =
-            unsafe { derivative_args(ext.table, unknowns, nUnknowns, knowns, nKnowns, api)? };
+            unsafe { derivative_args(&ext.table, unknowns, nUnknowns, knowns, nKnowns, api)? };
         if nSeed != k.len() || nSensitivity != u.len() {
             return Err(format!("{api}: nSeed = {nSeed} and nSensitivity = {nSensitivity} must equal the {} and {} elements of the knowns and unknowns", k.len(), u.len()));
         }
@@ -257,7 +257,7 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     guard(c, api, |inst, ext| {
         // SAFETY: the arrays hold the counts given (FMI contract).
         let (u, k) =
-            unsafe { derivative_args(ext.table, unknowns, nUnknowns, knowns, nKnowns, api)? };
+            unsafe { derivative_args(&ext.table, unknowns, nUnknowns, knowns, nKnowns, api)? };
         if nSeed != u.len() || nSensitivity != k.len() {
             return Err(format!("{api}: nSeed = {nSeed} and nSensitivity = {nSensitivity} must equal the {} and {} elements of the unknowns and knowns", u.len(), k.len()));
         }

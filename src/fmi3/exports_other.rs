@@ -26,7 +26,7 @@ macro_rules! no_variables {
                 // SAFETY: `valueReferences` holds nValueReferences elements (FMI contract),
                 // read one by one; the values are never touched.
                 let vr = unsafe { In::new(valueReferences, nValueReferences, "valueReferences")? };
-                ok(none_of_type(ext.table, vr, nValues, api))
+                ok(none_of_type(&ext.table, vr, nValues, api))
             })
         }
     )*};
@@ -62,7 +62,7 @@ pub unsafe extern "C" fn fmi3GetBinary(
     guard(c, api, |_, ext| {
         // SAFETY: `valueReferences` holds nValueReferences elements (FMI contract).
         let vr = unsafe { In::new(valueReferences, nValueReferences, "valueReferences")? };
-        ok(none_of_type(ext.table, vr, nValues, api))
+        ok(none_of_type(&ext.table, vr, nValues, api))
     })
 }
 
@@ -79,7 +79,7 @@ pub unsafe extern "C" fn fmi3SetBinary(
     guard(c, api, |_, ext| {
         // SAFETY: `valueReferences` holds nValueReferences elements (FMI contract).
         let vr = unsafe { In::new(valueReferences, nValueReferences, "valueReferences")? };
-        ok(none_of_type(ext.table, vr, nValues, api))
+        ok(none_of_type(&ext.table, vr, nValues, api))
     })
 }
 

@@ -172,6 +172,38 @@ fn settable(v: &Var3, api: &str) -> CallResult {
     }
 }
 
+/// The FMI 3.0 index of element `k` (row-major) of array `v`: `[2]`, `[2,3]` (1-based).
+fn index(v: &Var3, k: usize) -> String {
+    let mut rest = k;
+    let mut idx = vec![0; v.dims.len()];
+    for (d, n) in v.dims.iter().enumerate().rev() {
+        idx[d] = rest % n + 1;
+        rest /= n;
+    }
+    let parts: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+    format!("[{}]", parts.join(","))
+}
+
+/// Sets the elements of `v` one by one with `set(core vr, element)`, so that a refusal of
+/// an array element names it the FMI 3.0 way too (the shared logic names the FMI 2.0
+/// scalar, `stage[2].J_a`; FMI 3.0 reads element `[2]` of `stage.J_a`).
+fn set_elements(v: &Var3, mut set: impl FnMut(u32, usize) -> CallResult) -> CallResult {
+    for (k, &r) in v.elements.iter().enumerate() {
+        set(r, k).map_err(|e| {
+            if v.dims.is_empty() {
+                e
+            } else {
+                format!(
+                    "{e} (element {} of the FMI 3.0 array '{}')",
+                    index(v, k),
+                    v.name
+                )
+            }
+        })?;
+    }
+    Ok(())
+}
+
 /// Sets Float64 variables.
 pub fn set_float64(
     inst: &mut dyn FmuInstance,
@@ -182,8 +214,9 @@ pub fn set_float64(
 ) -> CallResult {
     each_var(table, vrs, values.len(), &[Type3::Float64], api, |v, at| {
         settable(v, api)?;
-        let buf: Vec<f64> = (0..v.elements.len()).map(|k| values.get(at + k)).collect();
-        inst.set_real(In::from_slice(&v.elements), In::from_slice(&buf))
+        set_elements(v, |r, k| {
+            inst.set_real(In::from_slice(&[r]), In::from_slice(&[values.get(at + k)]))
+        })
     })
 }
 
@@ -217,10 +250,10 @@ pub fn set_boolean(
     api: &str,
 ) -> CallResult {
     each_var(table, vrs, values.len(), &[Type3::Boolean], api, |v, at| {
-        let buf: Vec<i32> = (0..v.elements.len())
-            .map(|k| values.get(at + k) as i32)
-            .collect();
-        inst.set_boolean(In::from_slice(&v.elements), In::from_slice(&buf))
+        set_elements(v, |r, k| {
+            let x = values.get(at + k) as i32;
+            inst.set_boolean(In::from_slice(&[r]), In::from_slice(&[x]))
+        })
     })
 }
 
@@ -234,7 +267,9 @@ pub fn set_string(
     api: &str,
 ) -> CallResult {
     each_var(table, vrs, n_values, &[Type3::String], api, |v, at| {
-        inst.set_string(In::from_slice(&v.elements), &|k| value(at + k))
+        set_elements(v, |r, k| {
+            inst.set_string(In::from_slice(&[r]), &|_| value(at + k))
+        })
     })
 }
 

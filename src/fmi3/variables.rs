@@ -31,7 +31,6 @@
 use crate::fmu::registry::{self, Visit};
 use crate::models::{Kind, Model, Variable};
 use std::collections::HashMap;
-use std::sync::OnceLock;
 
 /// FMI 3.0 type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -351,20 +350,20 @@ pub fn table<M: Model>() -> Table {
 }
 
 /// The table of the model with this GUID (built once per process).
-pub fn table_for(guid: &str) -> Option<&'static Table> {
-    static TABLES: OnceLock<Vec<(&'static str, Table)>> = OnceLock::new();
-    struct Build(Vec<(&'static str, Table)>);
-    impl Visit for Build {
+pub fn table_for(guid: &str) -> Option<Table> {
+    // Built per instance, not kept in a static: a static's heap memory would be lost at
+    // every unload of the library (a master loading and unloading the FMU in a loop).
+    struct Build<'a>(&'a str, Option<Table>);
+    impl Visit for Build<'_> {
         fn model<M: Model>(&mut self) {
-            self.0.push((M::GUID, table::<M>()));
+            if self.1.is_none() && M::GUID == self.0 {
+                self.1 = Some(table::<M>());
+            }
         }
     }
-    let tables = TABLES.get_or_init(|| {
-        let mut b = Build(Vec::new());
-        registry::visit(&mut b);
-        b.0
-    });
-    tables.iter().find(|(g, _)| *g == guid).map(|(_, t)| t)
+    let mut b = Build(guid, None);
+    registry::visit(&mut b);
+    b.1
 }
 
 #[cfg(test)]

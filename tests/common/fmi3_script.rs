@@ -225,6 +225,18 @@ fn count(t: &Table, s: Source) -> usize {
     t.vars().iter().filter(|v| v.source == s).count()
 }
 
+/// The FMI 3.0 table of model `model` (of `MODELS`), built once per process for the script
+/// (the FMU builds its own per instance).
+fn shared_table(model: usize) -> &'static Table {
+    static TABLES: std::sync::OnceLock<Vec<Table>> = std::sync::OnceLock::new();
+    &TABLES.get_or_init(|| {
+        MODELS
+            .iter()
+            .map(|m| table_for(m.guid).expect("an FMI 3.0 table"))
+            .collect()
+    })[model]
+}
+
 /// A variable of the table: mostly drawn from it, sometimes an unknown value reference.
 fn pick_vr(b: &mut Bytes, t: &Table) -> u32 {
     let vars = t.vars();
@@ -589,7 +601,7 @@ pub fn run_on(data: &[u8], only: Option<usize>) {
             if slots.len() < 3 {
                 let model = only.unwrap_or(b.u8() as usize % MODELS.len());
                 let guid = CString::new(MODELS[model].guid).unwrap();
-                let table = table_for(MODELS[model].guid).expect("an FMI 3.0 table");
+                let table = shared_table(model);
                 let flags = b.u8();
                 let me = flags & 8 != 0;
                 let (event_mode, early) = (flags & 2 != 0, flags & 4 != 0);
