@@ -23,7 +23,10 @@ const STATE_FORMAT: u32 = 2;
 const STATE_HEAD: usize = 24;
 
 /// What the instance pointer points to: the instance and what its FMI layer keeps beside it
-/// (`X`: nothing for FMI 2.0, the callbacks and step options for FMI 3.0).
+/// (`X`: nothing for FMI 2.0, the callbacks and step options for FMI 3.0). `repr(C)`: the
+/// magic number is the first 8 bytes of every layer's component, so a pointer of the other
+/// layer is told apart by reading those bytes only.
+#[repr(C)]
 pub struct Component<X> {
     magic: u64,
     fatal: bool,
@@ -57,9 +60,14 @@ unsafe fn component<'a, X>(c: *mut c_void, magic: u64) -> Option<&'a mut Compone
     if c.is_null() {
         return None;
     }
-    // SAFETY: by the caller's contract `c` points to a live Component<X> of this layer.
-    let comp = unsafe { &mut *(c as *mut Component<X>) };
-    (comp.magic == magic).then_some(comp)
+    // SAFETY: by the caller's contract `c` points to a live component of one of the layers
+    // (or foreign memory of at least 8 bytes, which the magic check is there to catch): the
+    // first 8 bytes are its magic number.
+    if unsafe { (c as *const u64).read_unaligned() } != magic {
+        return None;
+    }
+    // SAFETY: the magic number says `c` is a Component<X> of this layer.
+    Some(unsafe { &mut *(c as *mut Component<X>) })
 }
 
 /// Runs `f` on the instance behind `c`: NULL or foreign pointers give Error, an `Err` is logged

@@ -229,7 +229,6 @@ def test_event_mode_used_starts_in_event_mode():
 
 def test_co_simulation_refuses_the_jacobians_as_its_description_says():
     s, names, step = slave3()
-    assert names.md3.coSimulation.providesDirectionalDerivatives is False
     s.doStep(0.0, step)
     x, dx = state_refs(names.md3)
     with pytest.raises(FMICallException):

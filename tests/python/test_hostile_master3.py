@@ -115,21 +115,15 @@ def me_parameters(md):
     return args
 
 
-# Finding: the FMI 3.0 variable tables, built on the heap at the first instantiation and kept
-# in a static of the library, are lost when the library is unloaded (dlclose): about 100 kB
-# per load for the five tables (the Drivetrain's ~1,100 variables most of it). The FMI 2.0
-# layer of the same library has static tables and stays flat. The memcheck runs below keep
-# the library loaded (--no-unload), so they find the errors and leaks of the calls
-# themselves; test_fmi3_loading_and_unloading_1000_times_leaks_nothing measures the unload.
-UNLOAD_LEAK = ("the FMI 3.0 variable tables (a OnceLock static built on the heap) are lost "
-               "at every dlclose: ~100 kB per load/unload cycle")
+# The memcheck runs unload the library at the end (dlclose), so memory a static of the library
+# kept would show as lost; test_fmi3_loading_and_unloading_1000_times_leaks_nothing measures
+# the resident memory over many loads.
 
 
 def run_under_valgrind(master, fmu, mode, extra=()):
     assert shutil.which("valgrind"), "valgrind is installed by scripts/setup"
     lib, token, md = unpacked(fmu)
-    r = subprocess.run([*VALGRIND, str(master), str(lib), token, mode, *master_args(md), *extra,
-                        "--no-unload"],
+    r = subprocess.run([*VALGRIND, str(master), str(lib), token, mode, *master_args(md), *extra],
                        capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-5000:]
     assert f"{mode}: 0 failures" in r.stdout, r.stderr[-3000:]
@@ -173,15 +167,9 @@ def test_gearstage_returns_early_at_its_contact_events(master):
 # The Drivetrain's arrays gather the stage rows `stage[i].J_a` into the FMI 3.0 variable
 # `stage.J_a`; a refused element is named by its FMI 2.0 scalar name 'stage[8].J_a', which is
 # no name of the FMI 3.0 modelDescription.
-NAMING_FINDINGS = {
-    "Drivetrain": "a refused element of an FMI 3.0 array built from stage rows is named "
-                  "'stage[8].J_a' (its FMI 2.0 name), not by its FMI 3.0 variable stage.J_a",
-}
 
 
-@pytest.mark.parametrize("fmu", [
-    pytest.param(f, marks=pytest.mark.xfail(reason=NAMING_FINDINGS[f.stem], strict=True))
-    if f.stem in NAMING_FINDINGS else f for f in FMUS], ids=lambda p: p.stem)
+@pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
 def test_fmi3_refusals_name_the_fmi3_variable(master, fmu):
     """Every value refused in the abuse run (NaN, inf, out of range, not an enumeration item,
     an array element) gives a logger message naming the variable by its FMI 3.0 name."""
@@ -192,7 +180,6 @@ def test_fmi3_refusals_name_the_fmi3_variable(master, fmu):
     assert "abuse: 0 naming failures" in r.stdout, r.stderr[-3000:]
 
 
-@pytest.mark.xfail(reason=UNLOAD_LEAK, strict=True)
 @pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
 def test_fmi3_loading_and_unloading_1000_times_leaks_nothing(master, fmu):
     lib, token, md = unpacked(fmu)
