@@ -18,6 +18,7 @@ pub mod load_law;
 pub mod mesh_force;
 pub mod modal;
 pub mod periodic_spline;
+pub mod planetary;
 pub mod stiffness;
 pub mod tlm_line;
 pub mod transmission_error;
