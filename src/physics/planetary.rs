@@ -20,6 +20,15 @@
 //!   forces sums over the planets to a net torque on sun, ring and carrier only if
 //!   `l z_s / N` is an integer (rotational modes), to a net force only if `l z_s mod N = ±1`
 //!   (translational modes), and to neither otherwise (planet modes only).
+//! * **Purely rotational lumped model** (Lin and Parker, "Analytical characterization of the
+//!   unique properties of planetary gear free vibration", J. Vib. Acoust. 121, 1999, the
+//!   rotational part): coordinates `u_j = r_j theta_j` \[m\] of sun, ring, carrier (at the
+//!   planet-centre radius) and each planet (base radii for the gears), mesh deflections
+//!   `delta_sn = u_s + u_n - u_c cos(alpha_s)` and `delta_rn = u_r - u_n - u_c cos(alpha_r)`
+//!   on the lines of action, springs `k_sp`, `k_rp` \[N/m\] at mean stiffness and torsional
+//!   supports of the central members; equivalent masses `I/r^2`, the carrier's with the
+//!   planet masses `N m_p`.
+use nalgebra::DMatrix;
 use std::f64::consts::TAU;
 
 /// Planet arrangement.
@@ -135,6 +144,73 @@ pub fn harmonic_reach(l: u32, z_s: u32, n: u32) -> HarmonicReach {
     }
 }
 
+/// The data of the purely rotational model of single planets (SI units).
+#[derive(Clone, Debug)]
+pub struct RotationalSet {
+    /// Inertias \[kg.m2\] of sun, ring, carrier and one planet.
+    pub j_s: f64,
+    pub j_r: f64,
+    pub j_c: f64,
+    pub j_p: f64,
+    /// Planet mass \[kg\] (in the carrier's inertia at radius `r_c`).
+    pub m_p: f64,
+    /// Base radii of sun, ring, planet and the carrier radius of the planet centres \[m\].
+    pub r_s: f64,
+    pub r_r: f64,
+    pub r_p: f64,
+    pub r_c: f64,
+    /// Pressure angles of the sun–planet and ring–planet meshes \[rad\].
+    pub alpha_s: f64,
+    pub alpha_r: f64,
+    /// Mean mesh stiffnesses \[N/m\].
+    pub k_sp: f64,
+    pub k_rp: f64,
+    /// Torsional supports of sun, ring, carrier as translational stiffness along their
+    /// coordinate \[N/m\] (`k_theta / r^2`; 0 = free).
+    pub k_su: f64,
+    pub k_ru: f64,
+    pub k_cu: f64,
+    /// Number of planets.
+    pub n: usize,
+}
+
+impl RotationalSet {
+    /// Mass and stiffness matrices over `[u_s, u_r, u_c, u_1 .. u_N]`.
+    pub fn matrices(&self) -> (DMatrix<f64>, DMatrix<f64>) {
+        let dim = 3 + self.n;
+        let mut m = DMatrix::zeros(dim, dim);
+        m[(0, 0)] = self.j_s / (self.r_s * self.r_s);
+        m[(1, 1)] = self.j_r / (self.r_r * self.r_r);
+        m[(2, 2)] = self.j_c / (self.r_c * self.r_c) + self.n as f64 * self.m_p;
+        let mut k = DMatrix::zeros(dim, dim);
+        k[(0, 0)] = self.k_su;
+        k[(1, 1)] = self.k_ru;
+        k[(2, 2)] = self.k_cu;
+        let (cs, cr) = (self.alpha_s.cos(), self.alpha_r.cos());
+        for p in 0..self.n {
+            let i = 3 + p;
+            m[(i, i)] = self.j_p / (self.r_p * self.r_p);
+            // delta = g . u for each mesh: add k g g^T.
+            let mut add = |g: &[(usize, f64)], kk: f64| {
+                for &(a, ga) in g {
+                    for &(b, gb) in g {
+                        k[(a, b)] += kk * ga * gb;
+                    }
+                }
+            };
+            add(&[(0, 1.0), (i, 1.0), (2, -cs)], self.k_sp);
+            add(&[(1, 1.0), (i, -1.0), (2, -cr)], self.k_rp);
+        }
+        (m, k)
+    }
+
+    /// Natural frequencies \[Hz\] (ascending) and mass-normalized mode shapes.
+    pub fn modes(&self) -> Result<(Vec<f64>, DMatrix<f64>), super::modal::ModalError> {
+        let (m, k) = self.matrices();
+        super::modal::lumped_frequencies(&m, &k)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -220,6 +296,57 @@ mod tests {
                 };
                 assert_eq!(harmonic_reach(l, z_s, n), want, "z_s {z_s}, N {n}, l {l}");
             }
+        }
+    }
+
+    fn set(n: usize) -> RotationalSet {
+        RotationalSet {
+            j_s: 0.02,
+            j_r: 0.8,
+            j_c: 0.5,
+            j_p: 0.015,
+            m_p: 2.5,
+            r_s: 0.05,
+            r_r: 0.19,
+            r_p: 0.07,
+            r_c: 0.12,
+            alpha_s: 20f64.to_radians(),
+            alpha_r: 20f64.to_radians(),
+            k_sp: 5e8,
+            k_rp: 6e8,
+            k_su: 0.0,
+            k_ru: 1e10,
+            k_cu: 0.0,
+            n,
+        }
+    }
+
+    #[test]
+    fn planet_modes_have_multiplicity_n_minus_1_and_still_central_members() {
+        for n in 3..=6 {
+            let s = set(n);
+            let (f, v) = s.modes().unwrap();
+            assert_eq!(f.len(), n + 3);
+            // Closed form: the central members at rest and sum u_n = 0 leave each planet on
+            // both mesh springs, w^2 = (k_sp + k_rp) r_p^2 / J_p.
+            let fp = ((s.k_sp + s.k_rp) * s.r_p * s.r_p / s.j_p).sqrt() / TAU;
+            let planet: Vec<usize> = (0..f.len())
+                .filter(|&i| (f[i] - fp).abs() <= 1e-9 * fp)
+                .collect();
+            assert_eq!(planet.len(), n - 1, "N = {n}: {f:?}, planet mode {fp}");
+            for &i in &planet {
+                let col = v.column(i);
+                let scale = col.amax();
+                for c in 0..3 {
+                    assert!(
+                        col[c].abs() <= 1e-9 * scale,
+                        "N = {n}: central member {c} moves"
+                    );
+                }
+            }
+            // The set with its ring held and nothing else grounded is a mechanism: one zero
+            // frequency (the rigid rotation by Willis' equation), the others positive.
+            assert!(f[0] < 1e-6 * f[1] && f[1] > 0.0, "{f:?}");
         }
     }
 }
