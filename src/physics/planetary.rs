@@ -204,6 +204,39 @@ impl RotationalSet {
         (m, k)
     }
 
+    /// Static equilibrium under the forces `f` \[N\] on the coordinates `[u_s, u_r, u_c, u_n..]`
+    /// (a torque `T` on a member is `T/r` on its coordinate) with mesh errors `e_s[n]`, `e_r[n]`
+    /// \[m\] (a positive error opens the mesh: `F = k (delta - e)` while in contact, linear
+    /// here), and the sun–planet mesh forces \[N\]. `None` if the set is not held (singular
+    /// stiffness: ground at least two members for the rotational model).
+    pub fn statics(&self, f: &[f64], e_s: &[f64], e_r: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+        let (_, k) = self.matrices();
+        let dim = 3 + self.n;
+        let mut rhs = nalgebra::DVector::from_fn(dim, |i, _| f.get(i).copied().unwrap_or(0.0));
+        let (cs, cr) = (self.alpha_s.cos(), self.alpha_r.cos());
+        let g_s = |p: usize| [(0usize, 1.0), (3 + p, 1.0), (2, -cs)];
+        let g_r = |p: usize| [(1usize, 1.0), (3 + p, -1.0), (2, -cr)];
+        for p in 0..self.n {
+            for (a, ga) in g_s(p) {
+                rhs[a] += self.k_sp * ga * e_s.get(p).copied().unwrap_or(0.0);
+            }
+            for (a, ga) in g_r(p) {
+                rhs[a] += self.k_rp * ga * e_r.get(p).copied().unwrap_or(0.0);
+            }
+        }
+        let u = k.lu().solve(&rhs)?;
+        if !u.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let force = (0..self.n)
+            .map(|p| {
+                let d: f64 = g_s(p).iter().map(|&(a, ga)| ga * u[a]).sum();
+                self.k_sp * (d - e_s.get(p).copied().unwrap_or(0.0))
+            })
+            .collect();
+        Some((u.iter().copied().collect(), force))
+    }
+
     /// Natural frequencies \[Hz\] (ascending) and mass-normalized mode shapes.
     pub fn modes(&self) -> Result<(Vec<f64>, DMatrix<f64>), super::modal::ModalError> {
         let (m, k) = self.matrices();
@@ -348,5 +381,38 @@ mod tests {
             // frequency (the rigid rotation by Willis' equation), the others positive.
             assert!(f[0] < 1e-6 * f[1] && f[1] > 0.0, "{f:?}");
         }
+    }
+
+    /// Load sharing factors `N F_n / sum F` of the sun–planet mesh forces.
+    fn sharing(f: &[f64]) -> Vec<f64> {
+        let total: f64 = f.iter().sum();
+        f.iter().map(|x| f.len() as f64 * x / total).collect()
+    }
+
+    #[test]
+    fn statics_share_the_load_equally_and_a_position_error_unloads_its_planet() {
+        let mut s = set(4);
+        s.k_cu = 2e9; // the carrier held by its output
+        let torque = 500.0; // N.m on the sun
+        let f = [torque / s.r_s];
+        let (u, forces) = s.statics(&f, &[], &[]).unwrap();
+        assert!(
+            sharing(&forces).iter().all(|x| (x - 1.0).abs() < 1e-12),
+            "{forces:?}"
+        );
+        // Torque balance of the sun: sum of the mesh forces times its base radius.
+        assert!((forces.iter().sum::<f64>() * s.r_s - torque).abs() < 1e-9 * torque);
+        assert!(u.iter().all(|x| x.is_finite()));
+        // 10 um of clearance on planet 1's sun mesh: planet 1 carries less, the others more,
+        // the total still balances the torque.
+        let (_, forces) = s.statics(&f, &[10e-6, 0.0, 0.0, 0.0], &[]).unwrap();
+        let share = sharing(&forces);
+        assert!(
+            share[0] < 1.0 && share[1..].iter().all(|x| *x > 1.0),
+            "{share:?}"
+        );
+        assert!((forces.iter().sum::<f64>() * s.r_s - torque).abs() < 1e-9 * torque);
+        // Without a held carrier the set is a mechanism: no static solution.
+        assert!(set(4).statics(&f, &[], &[]).is_none());
     }
 }
