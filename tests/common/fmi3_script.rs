@@ -28,107 +28,19 @@ use gearfmu::fmi3::variables::{table_for, Source, Table, Type3, Var3};
 use gearfmu::fmu::registry::MODELS;
 use std::ffi::{CStr, CString};
 
-/// Numbers worth trying (those of `fmi_script.rs`).
-const INTERESTING: [f64; 24] = [
-    0.0,
-    1.0,
-    -1.0,
-    0.5,
-    1e-3,
-    1e-4,
-    1e-6,
-    14.0,
-    2.0,
-    1e-308,
-    5e-324,
-    1e308,
-    -1e308,
-    1e30,
-    1e15,
-    1e300,
-    1e16,
-    1.7e9,
-    2147483647.0,
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    151.84,
-    5e8,
-];
-
-struct Bytes<'a> {
-    data: &'a [u8],
-    pos: usize,
-}
+#[path = "fuzz_bytes.rs"]
+mod fuzz_bytes;
+use fuzz_bytes::*;
 
 impl Bytes<'_> {
-    fn u8(&mut self) -> u8 {
-        let b = self.data.get(self.pos).copied().unwrap_or(0);
-        self.pos += 1;
-        b
-    }
-    fn done(&self) -> bool {
-        self.pos >= self.data.len()
-    }
-    fn u32(&mut self) -> u32 {
-        u32::from_le_bytes([self.u8(), self.u8(), self.u8(), self.u8()])
-    }
-    fn f64(&mut self) -> f64 {
-        match self.u8() % 4 {
-            0 | 1 => INTERESTING[self.u8() as usize % INTERESTING.len()],
-            2 => (self.u8() as f64 - 128.0) * 10f64.powi(self.u8() as i32 % 20 - 10),
-            _ => f64::from_le_bytes(std::array::from_fn(|_| self.u8())),
+    /// A value for the model variable with core value reference `core` ([`Bytes::value_for`]
+    /// on its table row); any number for the others (states, indicators, time).
+    fn value_of(&mut self, model: usize, core: u32) -> f64 {
+        match (MODELS[model].variables)().get(core as usize) {
+            Some(v) => self.value_for(v),
+            None => self.f64(),
         }
     }
-    /// A value for the model variable with core value reference `core` (its start, a bound,
-    /// just beyond a bound, the start scaled, anything); any number for the others.
-    fn value_for(&mut self, model: usize, core: u32) -> f64 {
-        let vars = (MODELS[model].variables)();
-        let Some(v) = vars.get(core as usize) else {
-            return self.f64();
-        };
-        let start = v.start.unwrap_or(0.0);
-        let (lo, hi) = v.bounds().unwrap_or((f64::MIN, f64::MAX));
-        match self.u8() % 8 {
-            0 => start,
-            1 => lo,
-            2 => hi,
-            3 => next_beyond(lo, -1.0),
-            4 => next_beyond(hi, 1.0),
-            5 => start * 10f64.powi(self.u8() as i32 % 41 - 20),
-            6 => lo + (hi - lo) * (self.u8() as f64 / 255.0),
-            _ => self.f64(),
-        }
-    }
-    /// A step size: mostly short, sometimes anything.
-    fn step(&mut self) -> f64 {
-        match self.u8() % 8 {
-            0 => self.f64(),
-            k => 10f64.powi(-(k as i32) - 1),
-        }
-    }
-    /// A count: mostly `n`, sometimes one more or less, or 0.
-    fn len(&mut self, n: usize) -> usize {
-        match self.u8() {
-            0..=223 => n,
-            224..=235 => n + 1,
-            236..=247 => n.saturating_sub(1),
-            _ => 0,
-        }
-    }
-}
-
-/// The next double after `x` in the direction of `dir` (-1 or +1).
-fn next_beyond(x: f64, dir: f64) -> f64 {
-    if !x.is_finite() {
-        return x;
-    }
-    if x == 0.0 {
-        return if dir > 0.0 { 5e-324 } else { -5e-324 };
-    }
-    let up = (x > 0.0) == (dir > 0.0);
-    let bits = x.to_bits();
-    f64::from_bits(if up { bits + 1 } else { bits - 1 })
 }
 
 fn trace() -> bool {
@@ -268,7 +180,7 @@ fn set_var(b: &mut Bytes, s: &Slot, v: &Var3) -> fmi3Status {
     let vals: Vec<f64> = (0..n.max(1))
         .map(|k| {
             let core = v.elements.get(k).copied().unwrap_or(u32::MAX);
-            b.value_for(s.model, core)
+            b.value_of(s.model, core)
         })
         .collect();
     let r = [v.vr];

@@ -23,97 +23,9 @@ use gearfmu::fmi2::types::*;
 use gearfmu::fmu::registry::MODELS;
 use std::ffi::CString;
 
-/// Numbers worth trying: boundaries of the ranges the models check, and the exact values
-/// of the issue-6 findings.
-const INTERESTING: [f64; 24] = [
-    0.0,
-    1.0,
-    -1.0,
-    0.5,
-    1e-3,
-    1e-4,
-    1e-6,
-    14.0,
-    2.0,
-    1e-308,
-    5e-324,
-    1e308,
-    -1e308,
-    1e30,
-    1e15,
-    1e300,
-    1e16,
-    1.7e9,
-    2147483647.0,
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    151.84,
-    5e8,
-];
-
-struct Bytes<'a> {
-    data: &'a [u8],
-    pos: usize,
-}
-
-impl Bytes<'_> {
-    fn u8(&mut self) -> u8 {
-        let b = self.data.get(self.pos).copied().unwrap_or(0);
-        self.pos += 1;
-        b
-    }
-    fn done(&self) -> bool {
-        self.pos >= self.data.len()
-    }
-    fn u32(&mut self) -> u32 {
-        u32::from_le_bytes([self.u8(), self.u8(), self.u8(), self.u8()])
-    }
-    fn f64(&mut self) -> f64 {
-        match self.u8() % 4 {
-            0 | 1 => INTERESTING[self.u8() as usize % INTERESTING.len()],
-            2 => (self.u8() as f64 - 128.0) * 10f64.powi(self.u8() as i32 % 20 - 10),
-            _ => f64::from_le_bytes(std::array::from_fn(|_| self.u8())),
-        }
-    }
-    /// A value for variable `v`, drawn from its own table row (the modelDescription's start,
-    /// min and max): the start, a bound, the next number beyond a bound, the start scaled by a
-    /// power of ten, or any number.
-    fn value_for(&mut self, v: &gearfmu::models::Variable) -> f64 {
-        let start = v.start.unwrap_or(0.0);
-        let (lo, hi) = v.bounds().unwrap_or((f64::MIN, f64::MAX));
-        match self.u8() % 8 {
-            0 => start,
-            1 => lo,
-            2 => hi,
-            3 => next_beyond(lo, -1.0),
-            4 => next_beyond(hi, 1.0),
-            5 => start * 10f64.powi(self.u8() as i32 % 41 - 20),
-            6 => lo + (hi - lo) * (self.u8() as f64 / 255.0),
-            _ => self.f64(),
-        }
-    }
-    /// A step size: mostly short, sometimes anything.
-    fn step(&mut self) -> f64 {
-        match self.u8() % 8 {
-            0 => self.f64(),
-            k => 10f64.powi(-(k as i32) - 1),
-        }
-    }
-}
-
-/// The next double after `x` in the direction of `dir` (-1 or +1).
-fn next_beyond(x: f64, dir: f64) -> f64 {
-    if !x.is_finite() {
-        return x;
-    }
-    let up = (x > 0.0) == (dir > 0.0) || x == 0.0 && dir > 0.0;
-    let bits = x.to_bits();
-    if x == 0.0 {
-        return if dir > 0.0 { 5e-324 } else { -5e-324 };
-    }
-    f64::from_bits(if up { bits + 1 } else { bits - 1 })
-}
+#[path = "fuzz_bytes.rs"]
+mod fuzz_bytes;
+use fuzz_bytes::*;
 
 fn check(status: fmi2Status, what: &str) -> fmi2Status {
     if std::env::var_os("GEARFMU_SCRIPT_TRACE").is_some() {
@@ -180,17 +92,6 @@ fn me_sizes(model: usize) -> (usize, usize) {
     })[model]
 }
 
-/// The array lengths a Model Exchange call is given: mostly the model's own, sometimes one
-/// more or less, or 0.
-fn me_len(b: &mut Bytes, n: usize) -> usize {
-    match b.u8() {
-        0..=223 => n,
-        224..=235 => n + 1,
-        236..=247 => n.saturating_sub(1),
-        _ => 0,
-    }
-}
-
 fn check_finite(st: fmi2Status, v: &[f64], what: &str) {
     assert!(
         st != fmi2OK || v.iter().all(|x| x.is_finite()),
@@ -229,7 +130,7 @@ fn me_op(op: u8, b: &mut Bytes, s: &mut Slot) {
                     _ => b.f64(),
                 };
             }
-            let n = me_len(b, nx);
+            let n = b.len(nx);
             check(
                 unsafe { fmi2SetContinuousStates(c, x.as_ptr(), n) },
                 &format!("fmi2SetContinuousStates({:?}, {n})", &x[..n.min(x.len())]),
@@ -304,7 +205,7 @@ fn me_op(op: u8, b: &mut Bytes, s: &mut Slot) {
                 return;
             }
             let want = if which == 1 { nz } else { nx };
-            let n = me_len(b, want);
+            let n = b.len(want);
             let mut v = vec![0.0; n.max(1)];
             let (st, name) = unsafe {
                 match which {
