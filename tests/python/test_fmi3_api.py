@@ -31,12 +31,14 @@ def slave3(stem="GearStage", scenario=SCENARIO, **instantiate):
     return s, names, step
 
 
-def slave2(stem="GearStage", scenario=SCENARIO):
+def fmi2_instance(cls, interface, name, stem="GearStage", scenario=SCENARIO):
+    """An FMI 2.0 instance (FMU2Slave or FMU2Model) of the scenario, initialized: the
+    model description, its variables by name and the communication step."""
     stop, step, sv = read_scenario(scenario)
     fmu = fmu2_path(stem)
     md = model_description(fmu)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extracted(fmu), modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="api2")
+    s = cls(guid=md.guid, unzipDirectory=extracted(fmu),
+            modelIdentifier=getattr(md, interface).modelIdentifier, instanceName=name)
     s.instantiate()
     s.setupExperiment(startTime=0.0, stopTime=stop)
     by = {v.name: v for v in md.modelVariables}
@@ -45,6 +47,11 @@ def slave2(stem="GearStage", scenario=SCENARIO):
         v = by[k]
         {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean}[v.type]([v.valueReference], [x])
     s.exitInitializationMode()
+    return s, md, by, step
+
+
+def slave2(stem="GearStage", scenario=SCENARIO):
+    s, _, by, step = fmi2_instance(FMU2Slave, "coSimulation", "api2", stem, scenario)
     return s, by, step
 
 
@@ -105,19 +112,7 @@ def model3(stem="GearStage", scenario=SCENARIO):
 
 
 def model2(stem="GearStage", scenario=SCENARIO):
-    stop, _, sv = read_scenario(scenario)
-    fmu = fmu2_path(stem)
-    md = model_description(fmu)
-    m = FMU2Model(guid=md.guid, unzipDirectory=extracted(fmu), modelIdentifier=md.modelExchange.modelIdentifier,
-                  instanceName="me2")
-    m.instantiate()
-    m.setupExperiment(startTime=0.0, stopTime=stop)
-    by = {v.name: v for v in md.modelVariables}
-    m.enterInitializationMode()
-    for k, x in sv.items():
-        v = by[k]
-        {"Real": m.setReal, "Integer": m.setInteger, "Boolean": m.setBoolean}[v.type]([v.valueReference], [x])
-    m.exitInitializationMode()
+    m, md, _, _ = fmi2_instance(FMU2Model, "modelExchange", "me2", stem, scenario)
     return m, md
 
 
