@@ -9,6 +9,7 @@ use crate::models::drivetrain::Drivetrain;
 use crate::models::gear_stage::GearStage;
 use crate::models::induction_motor::InductionMotor;
 use crate::models::load::Load;
+use crate::models::planetary_stage::PlanetaryStage;
 use crate::models::shaft::Shaft;
 use crate::models::{Model, Variable};
 
@@ -57,7 +58,14 @@ macro_rules! models {
     };
 }
 
-models!(GearStage, Shaft, InductionMotor, Load, Drivetrain);
+models!(
+    GearStage,
+    Shaft,
+    InductionMotor,
+    Load,
+    Drivetrain,
+    PlanetaryStage
+);
 
 /// A new instance of the model with this GUID for `interface`, finding its resource files
 /// in `resources`; the logger back if there is none.

@@ -44,8 +44,9 @@ impl Method {
     }
 }
 
-/// Most indicators a system may use in one mode (a Drivetrain of 8 meshes uses up to 48).
-pub const MAX_INDICATORS: usize = 64;
+/// Most indicators a system may use in one mode (a Drivetrain of 8 meshes uses up to 48, a
+/// PlanetaryStage of 8 double planets, 24 meshes, up to 144).
+pub const MAX_INDICATORS: usize = 160;
 
 /// A system of ODEs `y' = f(mode, t, y)` with events.
 pub trait System<const N: usize> {

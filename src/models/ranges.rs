@@ -155,6 +155,8 @@ pub const MAX_ABS_TIME: f64 = 1e10;
 pub const WAVE_CELLS: Range = Range::new(0.0, 100_000.0, "wave cells per travel time");
 /// Gear stages of the Drivetrain.
 pub const STAGES: Range = Range::new(1.0, 8.0, "number of gear stages");
+/// Planets (pairs) of a PlanetaryStage.
+pub const PLANETS: Range = Range::new(1.0, 8.0, "number of planets");
 
 /// Every range with its unit, in the order above (the table of the README's guarantees,
 /// written by `cargo run --bin write-model-descriptions` to `modelDescription/RANGES.md`).
@@ -205,6 +207,7 @@ pub const ALL: &[(Range, &str)] = &[
     (ANY_INTEGER, ""),
     (WAVE_CELLS, ""),
     (STAGES, ""),
+    (PLANETS, ""),
 ];
 
 /// The Markdown table of [`ALL`]: quantity, unit, min, max.

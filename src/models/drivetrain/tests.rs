@@ -57,6 +57,7 @@ fn bare_drive(n: usize, shaft_model: f64) -> Vec<f64> {
         b: gvr::K_COS,
         c: gvr::FROM_GEOMETRY,
         d: Some(gvr::DAMPING_MODEL),
+        shared: &[],
     };
     let mut v = defaults();
     set(&mut v, "n", n as f64);

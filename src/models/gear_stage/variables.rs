@@ -142,11 +142,12 @@ pub mod defaults {
 }
 
 /// Where the mesh rows sit in the table.
-pub(super) const MESH_MAP: VrMap = VrMap {
+pub const MESH_MAP: VrMap = VrMap {
     a: vr::Z_A,
     b: vr::K_COS,
     c: vr::FROM_GEOMETRY,
     d: Some(vr::DAMPING_MODEL),
+    shared: &[],
 };
 /// `solver.method` choices.
 pub const SOLVER_METHODS: &[(i32, &str)] = &[

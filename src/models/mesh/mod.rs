@@ -68,12 +68,18 @@ pub mod mv;
 /// Where a model's mesh rows start: group A at `a`, group B at `b`, group C at `c`, group D
 /// at `d` (value references). A model without group D rows (`d: None`) gets their start
 /// values: the mesh without those issue-8 options.
+///
+/// `shared` lists mesh rows the model holds outside the block, as `(mv row, value
+/// reference)`: a planetary set's tooth numbers and its one module and pressure angle serve
+/// every mesh of the set. The block then omits those rows ([`without_rows`]) and the rows
+/// after them in the same group move up.
 #[derive(Clone, Copy, Debug)]
 pub struct VrMap {
     pub a: u32,
     pub b: u32,
     pub c: u32,
     pub d: Option<u32>,
+    pub shared: &'static [(u32, u32)],
 }
 
 /// [`VrMap::vr`] of a group D row in a model that has none.
@@ -82,10 +88,36 @@ pub const NO_ROW: u32 = u32::MAX;
 /// Group D rows with their start values, for models without them (`VrMap::d = None`).
 static GROUP_D_DEFAULTS: [Variable; mv::D_LEN as usize] = crate::mesh_rows_d!("");
 
+/// The group of mesh row `m`: 0 (A), 1 (B), 2 (C) or 3 (D).
+const fn group(m: u32) -> u32 {
+    if m < mv::A_LEN {
+        0
+    } else if m < mv::AB_LEN {
+        1
+    } else if m < mv::D_START {
+        2
+    } else {
+        3
+    }
+}
+
 impl VrMap {
     /// Value reference of mesh row `m` ([`mv`]).
     pub const fn vr(&self, m: u32) -> u32 {
-        if m < mv::A_LEN {
+        // Rows held outside the block, and how many of them precede `m` in its group.
+        let mut before = 0;
+        let mut i = 0;
+        while i < self.shared.len() {
+            let (row, vr) = self.shared[i];
+            if row == m {
+                return vr;
+            }
+            if row < m && group(row) == group(m) {
+                before += 1;
+            }
+            i += 1;
+        }
+        let at = if m < mv::A_LEN {
             self.a + m
         } else if m < mv::AB_LEN {
             self.b + (m - mv::A_LEN)
@@ -94,10 +126,40 @@ impl VrMap {
         } else {
             match self.d {
                 Some(d) => d + (m - mv::D_START),
-                None => NO_ROW,
+                None => return NO_ROW,
             }
-        }
+        };
+        at - before
     }
+}
+
+/// The rows of a mesh block group (`N` rows, the first of which is mesh row `first`) without
+/// the mesh rows `drop` (held by the model outside the block, [`VrMap::shared`]): `M = N -`
+/// the number of dropped rows in this group, checked at compile time.
+pub const fn without_rows<const N: usize, const M: usize>(
+    rows: [Variable; N],
+    first: u32,
+    drop: &[u32],
+) -> [Variable; M] {
+    let mut out = [rows[0]; M];
+    let (mut i, mut n) = (0, 0);
+    while i < N {
+        let m = first + i as u32;
+        let mut dropped = false;
+        let mut j = 0;
+        while j < drop.len() {
+            dropped |= drop[j] == m;
+            j += 1;
+        }
+        if !dropped {
+            assert!(n < M, "more rows kept than declared");
+            out[n] = rows[i];
+            n += 1;
+        }
+        i += 1;
+    }
+    assert!(n == M, "fewer rows kept than declared");
+    out
 }
 
 /// The mesh parameter values of one mesh in a model's value array.

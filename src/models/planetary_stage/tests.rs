@@ -1,0 +1,275 @@
+//! Tests of the PlanetaryStage model: table, refusals, kinematics (Willis), energy account,
+//! load sharing, static equilibrium start and the modal structure.
+use super::*;
+use crate::models::mesh::mv;
+
+pub(crate) fn defaults() -> Vec<f64> {
+    PlanetaryStage::variables()
+        .iter()
+        .map(|v| v.start.unwrap_or(0.0))
+        .collect()
+}
+
+pub(crate) fn set(v: &mut [f64], name: &str, x: f64) {
+    let row = PlanetaryStage::variables()
+        .iter()
+        .find(|r| r.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"));
+    v[row.vr as usize] = x;
+}
+
+fn inputs(tau: [f64; 3]) -> Vec<InputSignal> {
+    let mut u = vec![InputSignal::default(); N_INPUTS];
+    for (i, t) in tau.iter().enumerate() {
+        u[i].value = *t;
+    }
+    u
+}
+
+fn out(m: &PlanetaryStage, name: &str, u: &[InputSignal]) -> f64 {
+    let row = PlanetaryStage::variables()
+        .iter()
+        .find(|r| r.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"));
+    m.output(row.vr, u)
+}
+
+fn run(v: &[f64], u: &[InputSignal], t_end: f64, h: f64) -> PlanetaryStage {
+    let mut m = PlanetaryStage::initialize(v, u, 0.0, None).unwrap();
+    let steps = (t_end / h).round() as usize;
+    for i in 0..steps {
+        assert_eq!(m.do_step(u, i as f64 * h, h).unwrap(), StepEnd::Complete);
+    }
+    m
+}
+
+/// Stiff, gapless meshes of constant stiffness without transmission error.
+fn stiff(v: &mut [f64]) {
+    for p in ["sunMesh.", "ringMesh.", "planetMesh."] {
+        set(v, &format!("{p}backlash"), 0.0);
+        set(v, &format!("{p}mesh.stiffnessModel"), 1.0);
+        set(v, &format!("{p}mesh.k_mean"), 1e10);
+        set(v, &format!("{p}te.amplitude[1]"), 0.0);
+        set(v, &format!("{p}mesh.d"), 2e4);
+    }
+}
+
+#[test]
+fn table_rows_are_numbered_unique_and_the_mesh_maps_find_their_rows() {
+    let t = PlanetaryStage::variables();
+    assert_eq!(t.len() as u32, vr::COUNT);
+    let mut names = std::collections::HashSet::new();
+    for (i, r) in t.iter().enumerate() {
+        assert_eq!(r.vr as usize, i);
+        assert!(names.insert(r.name), "duplicate {}", r.name);
+    }
+    let name = |k: usize, d: bool, m: u32| t[mesh_map(k, d).vr(m) as usize].name;
+    assert_eq!(name(SUN, false, mv::Z_A), "z_s");
+    assert_eq!(name(SUN, false, mv::Z_B), "z_p");
+    assert_eq!(name(RING, false, mv::Z_A), "z_p");
+    assert_eq!(name(RING, true, mv::Z_A), "z_p2");
+    assert_eq!(name(RING, true, mv::Z_B), "z_r");
+    assert_eq!(name(PLANETS, true, mv::Z_B), "z_p2");
+    assert_eq!(name(SUN, false, mv::MODULE), "module");
+    assert_eq!(name(RING, false, mv::HELIX_ANGLE), "helixAngle");
+    for (k, p) in MESH_PREFIX.iter().enumerate() {
+        for m in (2..mv::D_END)
+            .filter(|m| ![mv::MODULE, mv::PRESSURE_ANGLE, mv::HELIX_ANGLE].contains(m))
+        {
+            let gs = crate::models::gear_stage::GearStage::variables()
+                [crate::models::gear_stage::MESH_MAP.vr(m) as usize]
+                .name;
+            assert_eq!(name(k, false, m), format!("{p}{gs}"), "row {m}");
+        }
+    }
+    assert_eq!(t[vr::N as usize].name, "N");
+    assert_eq!(
+        t[vr::mesh_out(1, 3, 7) as usize].name,
+        "ringMesh.impacts[8]"
+    );
+    assert_eq!(
+        t[vr::NAT_FREQ as usize + N_FREQ - 1].name,
+        "natural_frequency[19]"
+    );
+}
+
+#[test]
+fn impossible_sets_are_refused_by_name() {
+    let u = inputs([0.0; 3]);
+    let refuse = |edit: &dyn Fn(&mut Vec<f64>), var: &str| {
+        let mut v = defaults();
+        edit(&mut v);
+        let e = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap_err();
+        assert_eq!(e.variable.as_deref(), Some(var), "{e}");
+    };
+    refuse(&|v| set(v, "N", 9.0), "N");
+    refuse(&|v| set(v, "N", 4.0), "N"); // (21 + 81)/4 is not an integer
+    refuse(&|v| set(v, "N", 6.0), "N"); // 102/6 = 17, but six 30-tooth planets collide
+    refuse(&|v| set(v, "z_r", 80.0), "z_r");
+    refuse(&|v| set(v, "J_s", 0.0), "J_s");
+    refuse(&|v| set(v, "carrierFixed", 1.0), "ringFixed"); // the second one held
+    refuse(&|v| set(v, "planetType", 3.0), "planetType");
+    refuse(
+        &|v| {
+            set(v, "equallySpaced", 0.0);
+            set(v, "planet.angle[2]", 2.0);
+            set(v, "planet.angle[3]", 4.0);
+        },
+        "planet.angle[2]",
+    );
+    refuse(&|v| set(v, "sunMesh.backlash", -1e-4), "sunMesh.backlash");
+    refuse(
+        &|v| set(v, "ringMesh.mesh.stiffnessModel", 9.0),
+        "ringMesh.mesh.stiffnessModel",
+    );
+    refuse(
+        &|v| {
+            set(v, "w_startMember", 3.0);
+            set(v, "w_start", 10.0);
+        },
+        "w_start",
+    );
+}
+
+/// Willis' equation `(w_s - w_c)/(w_r - w_c) = -z_r/z_s` (single) or `+z_r/z_s` (double)
+/// with stiff meshes and no member held, all three loaded.
+#[test]
+fn stiff_sets_obey_willis_equation() {
+    for double in [false, true] {
+        let mut v = defaults();
+        stiff(&mut v);
+        set(&mut v, "ringFixed", 0.0);
+        if double {
+            set(&mut v, "planetType", 2.0);
+            set(&mut v, "z_p", 18.0);
+            set(&mut v, "z_p2", 18.0);
+            set(&mut v, "z_s", 30.0);
+            set(&mut v, "z_r", 90.0);
+        }
+        let u = inputs([10.0, -5.0, 3.0]);
+        let m = run(&v, &u, 0.02, 1e-3);
+        let w = ["sun.w", "carrier.w", "ring.w"].map(|n| out(&m, n, &u));
+        let [z_s, z_r] = [
+            if double { 30.0 } else { 21.0 },
+            if double { 90.0 } else { 81.0 },
+        ];
+        let i0 = if double { z_r / z_s } else { -z_r / z_s };
+        let ratio = (w[0] - w[1]) / (w[2] - w[1]);
+        assert!(w.iter().all(|x| x.abs() > 0.05), "{w:?}");
+        assert!(
+            (ratio / i0 - 1.0).abs() < 1e-6,
+            "double {double}: {ratio} vs {i0}"
+        );
+    }
+}
+
+/// `input + excitation = stored - stored(0) + dissipated` in a rattling run with backlash on
+/// every mesh, single and double planets.
+#[test]
+fn energy_account_closes_while_the_meshes_rattle() {
+    for double in [false, true] {
+        let mut v = defaults();
+        set(&mut v, "w_start", 50.0);
+        if double {
+            set(&mut v, "planetType", 2.0);
+            set(&mut v, "z_p", 18.0);
+            set(&mut v, "z_p2", 18.0);
+            set(&mut v, "z_s", 30.0);
+            set(&mut v, "z_r", 90.0);
+        }
+        let u = inputs([2.0, -5.0, 0.0]);
+        let m0 = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+        let e0 = out(&m0, "energy.stored", &u);
+        let m = run(&v, &u, 0.02, 1e-3);
+        let e = |n: &str| out(&m, n, &u);
+        let balance = e("energy.input") + e("energy.excitation")
+            - e("energy.dissipated")
+            - (e("energy.stored") - e0);
+        let scale = e("energy.stored").abs().max(e("energy.input").abs());
+        let impacts: f64 = (1..=3).map(|n| e(&format!("sunMesh.impacts[{n}]"))).sum();
+        assert!(impacts > 0.0, "no rattle");
+        assert!(
+            balance.abs() < 1e-8 * scale,
+            "double {double}: {balance} of {scale}"
+        );
+    }
+}
+
+#[test]
+fn equally_spaced_planets_share_equally_and_a_mesh_error_unloads_its_planet() {
+    let mut v = defaults();
+    set(&mut v, "startInEquilibrium", 1.0);
+    set(&mut v, "carrierFixed", 0.0);
+    let u = inputs([100.0, -100.0 * (1.0 + 81.0 / 21.0), 0.0]);
+    let m = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+    for n in 1..=3 {
+        let s = out(&m, &format!("planet.loadSharing[{n}]"), &u);
+        assert!((s - 1.0).abs() < 1e-9, "planet {n}: {s}");
+    }
+    set(&mut v, "planet.meshError[1]", 1e-6);
+    let m = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+    let s: Vec<f64> = (1..=3)
+        .map(|n| out(&m, &format!("planet.loadSharing[{n}]"), &u))
+        .collect();
+    assert!(
+        s[0] < 1.0 && s[1] > 1.0 && (s[1] - s[2]).abs() < 1e-9,
+        "{s:?}"
+    );
+    assert!((s.iter().sum::<f64>() - 3.0).abs() < 1e-12);
+}
+
+/// Started in equilibrium under balanced torques the set stays there.
+#[test]
+fn a_set_started_in_equilibrium_stays_there() {
+    let mut v = defaults();
+    set(&mut v, "startInEquilibrium", 1.0);
+    set(&mut v, "sunMesh.mesh.stiffnessModel", 1.0);
+    set(&mut v, "ringMesh.mesh.stiffnessModel", 1.0);
+    set(&mut v, "sunMesh.te.amplitude[1]", 0.0);
+    set(&mut v, "ringMesh.te.amplitude[1]", 0.0);
+    let u = inputs([100.0, -100.0 * (1.0 + 81.0 / 21.0), 0.0]);
+    let m0 = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+    let d0: Vec<f64> = (1..=3)
+        .map(|n| out(&m0, &format!("sunMesh.delta[{n}]"), &u))
+        .collect();
+    let f0 = out(&m0, "sunMesh.force[1]", &u);
+    assert!(
+        (f0 * 3.0 * m0.sys.set.rb[0] - 100.0).abs() < 1e-9 * 100.0,
+        "{f0}"
+    );
+    let m = run(&v, &u, 0.05, 1e-3);
+    for n in 1..=3 {
+        let d = out(&m, &format!("sunMesh.delta[{n}]"), &u);
+        assert!(
+            (d - d0[n - 1]).abs() < 1e-9 * d0[n - 1].abs(),
+            "{d} vs {}",
+            d0[n - 1]
+        );
+        assert_eq!(out(&m, &format!("sunMesh.impacts[{n}]"), &u), 0.0);
+    }
+    assert!(out(&m, "carrier.w", &u).abs() < 1e-9);
+    let support = out(&m, "ring.tau_support", &u);
+    // The support balances the flange torques: tau_s + tau_c + tau_support = 0.
+    assert!(
+        (support - 100.0 * 81.0 / 21.0).abs() < 1e-8 * support,
+        "{support}"
+    );
+}
+
+/// Lin and Parker: with N equally spaced planets, the planet modes have multiplicity N - 1
+/// and leave the central members at rest.
+#[test]
+fn planet_modes_have_multiplicity_n_minus_one() {
+    let mut v = defaults();
+    set(&mut v, "N", 3.0);
+    let m = PlanetaryStage::initialize(&v, &inputs([0.0; 3]), 0.0, None).unwrap();
+    let planet: Vec<f64> = m
+        .freqs
+        .iter()
+        .filter(|f| f.1 == "planet mode")
+        .map(|f| f.0)
+        .collect();
+    assert_eq!(planet.len(), 2, "{:?}", m.freqs);
+    assert!((planet[0] / planet[1] - 1.0).abs() < 1e-9);
+    assert_eq!(m.freqs.len(), 5); // carrier, sigma, 3 deflections with the ring held
+}
