@@ -103,8 +103,10 @@ impl PlanetaryStage {
             let x = m.kin.map_or(0.0, |k| k.x);
             o[at(vr::mesh_out(k, 0, n))] = m.force.f;
             o[at(vr::mesh_out(k, 1, n))] = m.delta;
-            o[at(vr::mesh_out(k, 2, n))] = mode.m[s].contact.code(x) as f64;
-            o[at(vr::mesh_out(k, 3, n))] = sat(mode.m[s].impacts);
+            o[at(vr::mesh_out(k, 2, n))] = x;
+            o[at(vr::mesh_out(k, 3, n))] = m.kin.map_or(0.0, |k| k.x_dot);
+            o[at(vr::mesh_out(k, 4, n))] = mode.m[s].contact.code(x) as f64;
+            o[at(vr::mesh_out(k, 5, n))] = sat(mode.m[s].impacts);
         }
         let total: f64 = (0..set.n).map(|n| v.mesh[n].force.f).sum();
         for n in 0..set.n {
@@ -307,6 +309,41 @@ impl Model for PlanetaryStage {
         } else {
             self.outputs(inputs)[i]
         }
+    }
+
+    /// `<kind>Mesh.w_ref` (the tunable parameters): every mesh of that kind goes on from its
+    /// excitation angle at the current time at the new speed ([`MeshCoupling::retuned`]), so
+    /// the mesh phases stay continuous; the solver restarts there. Refused if the new speed
+    /// makes the set faster than [`crate::models::mesh::MIN_TIME_SCALE`].
+    fn set_tunable(&mut self, v: u32, value: f64) -> Result<(), ModelError> {
+        let double = self.sys.set.double;
+        let Some(k) = (0..3).find(|&k| mesh_map(k, double).vr(mv::W_REF) == v) else {
+            return Err(ModelError::var(TABLE[v as usize].name, "is not tunable"));
+        };
+        let t = self.t;
+        let mut sys = self.sys.clone();
+        for s in self.sys.slots().filter(|s| s / MAX_PLANETS == k) {
+            sys.meshes[s] = self.sys.meshes[s].retuned(t, value);
+        }
+        for s in (0..system::SLOTS).filter(|s| s / MAX_PLANETS == k) {
+            sys.meshes[s].w_ref = value;
+        }
+        let (y, _) = self.integ.state_at(t);
+        let (ts, var) = sys.time_scale(t, &y);
+        if ts < crate::models::mesh::MIN_TIME_SCALE {
+            return Err(ModelError::var(
+                var,
+                format!(
+                    "makes the fastest time scale of the set {ts:e} s, below {:e} s",
+                    crate::models::mesh::MIN_TIME_SCALE
+                ),
+            ));
+        }
+        self.sys = sys;
+        self.integ.rollback(&self.sys, t);
+        let held = self.sys.inputs;
+        self.out = self.outputs(&held);
+        Ok(())
     }
 
     fn step_limit(&self) -> Option<(f64, &'static str)> {

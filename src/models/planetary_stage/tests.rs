@@ -84,7 +84,7 @@ fn table_rows_are_numbered_unique_and_the_mesh_maps_find_their_rows() {
     }
     assert_eq!(t[vr::N as usize].name, "N");
     assert_eq!(
-        t[vr::mesh_out(1, 3, 7) as usize].name,
+        t[vr::mesh_out(1, 5, 7) as usize].name,
         "ringMesh.impacts[8]"
     );
     assert_eq!(
@@ -272,4 +272,33 @@ fn planet_modes_have_multiplicity_n_minus_one() {
     assert_eq!(planet.len(), 2, "{:?}", m.freqs);
     assert!((planet[0] / planet[1] - 1.0).abs() < 1e-9);
     assert_eq!(m.freqs.len(), 5); // carrier, sigma, 3 deflections with the ring held
+}
+
+#[test]
+fn w_ref_is_tunable_per_mesh_kind_and_keeps_the_phases_continuous() {
+    let mut v = defaults();
+    for p in ["sunMesh.", "ringMesh."] {
+        set(&mut v, &format!("{p}excitation"), 2.0);
+    }
+    let u = inputs([0.0; 3]);
+    let mut m = run(&v, &u, 0.01, 1e-3);
+    let w_ref = PlanetaryStage::variables()
+        .iter()
+        .find(|r| r.name == "sunMesh.w_ref")
+        .unwrap()
+        .vr;
+    let x0 = out(&m, "sunMesh.x[2]", &u);
+    m.set_tunable(w_ref, 200.0).unwrap();
+    assert_eq!(out(&m, "sunMesh.x[2]", &u), x0);
+    assert!(m.sys.meshes[1].w_ref == 200.0 && m.sys.meshes[MAX_PLANETS].w_ref != 200.0);
+    assert!(m.do_step(&u, 0.01, 1e-3).is_ok());
+    let n = PlanetaryStage::variables()
+        .iter()
+        .find(|r| r.name == "N")
+        .unwrap()
+        .vr;
+    assert_eq!(
+        m.set_tunable(n, 2.0).unwrap_err().variable.as_deref(),
+        Some("N")
+    );
 }

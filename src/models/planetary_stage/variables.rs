@@ -33,12 +33,12 @@ pub mod vr {
     pub const STEPS: u32 = E_STORED + 4;
     pub const RHS_EVALS: u32 = E_STORED + 5;
     /// Per-mesh outputs of mesh kind `k` (0 sun, 1 ring, 2 planet–planet) and quantity `q`
-    /// (0 force, 1 delta, 2 contact, 3 impacts) for planet `n` (0-based).
+    /// (0 force, 1 delta, 2 x, 3 x', 4 contact, 5 impacts) for planet `n` (0-based).
     pub const MESH_OUT: u32 = RHS_EVALS + 1;
     pub const fn mesh_out(k: u32, q: u32, n: u32) -> u32 {
-        MESH_OUT + (4 * k + q) * P + n
+        MESH_OUT + (6 * k + q) * P + n
     }
-    pub const LOAD_SHARING: u32 = MESH_OUT + 12 * P;
+    pub const LOAD_SHARING: u32 = MESH_OUT + 18 * P;
     pub const PLANET_W: u32 = LOAD_SHARING + P;
     pub const NAT_FREQ: u32 = PLANET_W + P;
     // Parameters.
@@ -282,7 +282,7 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
     ) -> Variable {
         output(name, kind, unit, d, &[])
     }
-    const MESH_OUT: [Variable; 96] = table::join::<96>(&[
+    const MESH_OUT: [Variable; 144] = table::join::<144>(&[
         &per_planet!(
             o,
             "sunMesh.force",
@@ -296,6 +296,20 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
             Real,
             "m",
             "sun-planet mesh deflection delta on the line of action of planet"
+        ),
+        &per_planet!(
+            o,
+            "sunMesh.x",
+            Real,
+            "m",
+            "sun-planet spring deflection x = delta - e (- planet.meshError) of planet"
+        ),
+        &per_planet!(
+            o,
+            "sunMesh.xdot",
+            Real,
+            "m/s",
+            "sun-planet deflection rate x' of planet"
         ),
         &per_planet!(
             o,
@@ -327,6 +341,20 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
         ),
         &per_planet!(
             o,
+            "ringMesh.x",
+            Real,
+            "m",
+            "ring-planet spring deflection x = delta - e (- planet.meshError) of planet"
+        ),
+        &per_planet!(
+            o,
+            "ringMesh.xdot",
+            Real,
+            "m/s",
+            "ring-planet deflection rate x' of planet"
+        ),
+        &per_planet!(
+            o,
             "ringMesh.contact",
             Integer,
             "",
@@ -352,6 +380,20 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
             Real,
             "m",
             "planet 1 - planet 2 mesh deflection of pair"
+        ),
+        &per_planet!(
+            o,
+            "planetMesh.x",
+            Real,
+            "m",
+            "planet 1 - planet 2 spring deflection x = delta - e (- planet.meshError) of planet"
+        ),
+        &per_planet!(
+            o,
+            "planetMesh.xdot",
+            Real,
+            "m/s",
+            "planet 1 - planet 2 deflection rate x' of planet"
         ),
         &per_planet!(
             o,
