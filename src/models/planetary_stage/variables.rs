@@ -282,6 +282,8 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
     ) -> Variable {
         output(name, kind, unit, d, &[])
     }
+    // Evaluated at compile time into the static TABLE only.
+    #[allow(clippy::large_const_arrays)]
     const MESH_OUT: [Variable; 144] = table::join::<144>(&[
         &per_planet!(
             o,
