@@ -109,7 +109,14 @@ fn check_model<M: Model>() {
     let states = M::me_states();
     let nx = states.len();
     assert_eq!(p.vars.len(), table.len() + 2 * nx);
-    check_model_exchange::<M>(&p);
+    if nx == 0 {
+        // Co-Simulation only: no ModelExchange element, no event indicators.
+        assert!(p.me.is_empty(), "{}: ModelExchange without states", M::NAME);
+        assert_eq!(p.root["numberOfEventIndicators"], "0");
+        assert!(p.derivatives.is_empty());
+    } else {
+        check_model_exchange::<M>(&p);
+    }
     // Admissible ranges: min/max of every settable number as the table declares them.
     for (x, v) in p.vars.iter().zip(table) {
         let declared = x.elem_attrs.get("min").zip(x.elem_attrs.get("max"));
@@ -455,6 +462,60 @@ fn drivetrain_xml_matches_the_variable_table() {
             "load.table.file",
         ],
     );
+}
+
+#[test]
+fn planetary_stage_xml_matches_the_variable_table() {
+    use gearfmu::models::planetary_stage::PlanetaryStage;
+    check_model::<PlanetaryStage>();
+    let names: Vec<&str> = PlanetaryStage::variables().iter().map(|v| v.name).collect();
+    let mut required = vec![
+        "sun.tau",
+        "carrier.tau",
+        "ring.tau",
+        "sun.tau_support",
+        "ring.tau_line",
+        "carrier.Zc",
+        "energy.excitation",
+        "natural_frequency[19]",
+        "N",
+        "planetType",
+        "ringFixed",
+        "z_r",
+        "startInEquilibrium",
+    ];
+    let rows: Vec<String> = ["sunMesh", "ringMesh", "planetMesh"]
+        .iter()
+        .flat_map(|b| {
+            ["force[8]", "delta[1]", "contact[8]", "impacts[1]"]
+                .iter()
+                .map(move |o| format!("{b}.{o}"))
+                .chain(
+                    [
+                        "backlash",
+                        "mesh.stiffnessModel",
+                        "te.amplitude[8]",
+                        "w_ref",
+                    ]
+                    .iter()
+                    .map(move |r| format!("{b}.{r}")),
+                )
+        })
+        .collect();
+    required.extend(rows.iter().map(String::as_str));
+    required.extend([
+        "planet.loadSharing[8]",
+        "planet.angle[8]",
+        "planet.meshError[8]",
+    ]);
+    has_all(&names, &required);
+    // The set's geometry is the set's: no mesh block has its own tooth numbers or module.
+    for b in ["sunMesh", "ringMesh", "planetMesh"] {
+        for own in ["z_a", "z_b", "module", "pressureAngle", "helixAngle"] {
+            let n = format!("{b}.{own}");
+            assert!(!names.contains(&n.as_str()), "{n}");
+        }
+    }
 }
 
 #[test]

@@ -541,6 +541,23 @@ fn the_indexed_scalars_are_arrays() {
     }
     assert_eq!(dims(GearStage::GUID, "backlash.phase"), [4]);
     assert_eq!(dims(Drivetrain::GUID, "natural_frequency"), [16]);
+    {
+        use gearfmu::models::planetary_stage::PlanetaryStage;
+        let g = PlanetaryStage::GUID;
+        for name in [
+            "sunMesh.force",
+            "ringMesh.contact",
+            "planetMesh.impacts",
+            "planet.loadSharing",
+            "planet.angle",
+            "planet.meshError",
+            "sunMesh.te.amplitude",
+            "ringMesh.mesh.k_cos",
+        ] {
+            assert_eq!(dims(g, name), [8], "{name}");
+        }
+        assert_eq!(dims(g, "natural_frequency"), [19]);
+    }
     assert_eq!(dims(Drivetrain::GUID, "stage.force"), [8]);
     assert_eq!(dims(Drivetrain::GUID, "stage.mesh.k_cos"), [8, 8]);
     assert_eq!(dims(Drivetrain::GUID, "shaft.tau_a"), [9]);
