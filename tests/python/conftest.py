@@ -148,15 +148,21 @@ def read_scenario(name):
             k, v = (p.strip() for p in line.split("=", 1))
             vals[k] = float(v)
     stop, step = vals.pop("stop_time"), vals.pop("step")
-    bools = {"startInEquilibrium", "mesh.noPulling", "bearings.flexible", "mesh.stiffnessFromGeometry", "tlmSlope"}
+    bools = {"startInEquilibrium", "mesh.noPulling", "bearings.flexible", "mesh.stiffnessFromGeometry", "tlmSlope",
+             "sunFixed", "carrierFixed", "ringFixed", "equallySpaced"}
     ints = {"excitation", "mesh.stiffnessModel", "mesh.dampingModel", "backlash.seed", "z_a", "z_b", "shaftModel",
-            "waveCells", "law", "polePairs", "coupling"}
+            "waveCells", "law", "polePairs", "coupling", "N", "planetType", "w_startMember", "z_s", "z_p", "z_p2", "z_r"}
+    # PlanetaryStage's mesh blocks: GearStage's mesh rows behind a prefix (sunMesh.mesh.stiffnessModel).
+    blocks = ("sunMesh.", "ringMesh.", "planetMesh.")
+
+    def row(k):
+        return next((k[len(b):] for b in blocks if k.startswith(b)), k)
 
     def is_int(k):
         # The TLM coupling choice of every flange: <flange>.coupling (flange_a, motor, ...).
-        return k in ints or k.endswith(".coupling") or k.endswith(".shaftModel")
+        return row(k) in ints or k.endswith(".coupling") or k.endswith(".shaftModel")
 
-    sv = {k: (bool(v) if k in bools else int(v) if is_int(k) else v) for k, v in vals.items()}
+    sv = {k: (bool(v) if row(k) in bools else int(v) if is_int(k) else v) for k, v in vals.items()}
     return stop, step, sv
 
 

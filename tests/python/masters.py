@@ -26,6 +26,7 @@ SCENARIOS = {
     "InductionMotor": ["motor_start", "motor_tlm"],
     "Load": ["load_ramp", "load_fan", "load_tlm"],
     "Drivetrain": ["drivetrain_startup", "drivetrain_tlm"],
+    "PlanetaryStage": ["planetary_rattle", "planetary_tlm"],
 }
 # Outputs compared across masters, per FMU.
 OUTPUTS = {
@@ -34,6 +35,8 @@ OUTPUTS = {
     "InductionMotor": ["flange.phi", "flange.w", "flange.a", "tau_el", "i_s", "slip"],
     "Load": ["flange.phi", "flange.w", "flange.a", "tau_load"],
     "Drivetrain": ["motor.w", "motor.tau_el", "stage[1].force", "stage[2].force", "shaft[1].tau_a", "shaft[5].tau_b", "load.w"],
+    "PlanetaryStage": ["sun.phi", "carrier.phi", "sun.w", "carrier.w", "ring.tau_support", "sunMesh.force[1]",
+                       "sunMesh.force[2]", "ringMesh.force[3]", "sunMesh.x[1]", "planet.loadSharing[2]", "energy.stored"],
 }
 # Outputs compared in the TLM scenarios (transmission-line ports, coupling = 2), added to
 # those of OUTPUTS: the waves, slopes and impedances the Shaft gives, the torque a TLM flange
@@ -47,6 +50,7 @@ TLM_OUTPUTS = {
     "motor_tlm": ["flange.tau_line"],
     "load_tlm": ["flange.tau_line"],
     "drivetrain_tlm": ["motor.tau_line", "load.tau_line"],
+    "planetary_tlm": ["sun.tau_line", "carrier.tau_line"],
 }
 INPUT_SUFFIX = ".tau"
 
@@ -256,6 +260,7 @@ ME_SCENARIOS = {
     "InductionMotor": ["motor_start"],
     "Load": ["load_ramp", "load_fan"],
     "Drivetrain": ["drivetrain_massless"],
+    "PlanetaryStage": ["planetary_rattle"],
 }
 
 

@@ -53,10 +53,10 @@ def _ids(case):
 def test_fmi2_names_map_to_fmi3_elements(model):
     """Every FMI 2.0 variable is an FMI 3.0 variable or array element of the same kind,
     causality and start value; an array's FMI 3.0 value reference is its first element's FMI
-    2.0 one. GearStage and Drivetrain have arrays (the Fourier stiffness and TE harmonics; the
-    stage rows), the others none."""
+    2.0 one. GearStage, Drivetrain and PlanetaryStage have arrays (the Fourier stiffness and TE
+    harmonics; the stage rows; the per-planet mesh outputs), the others none."""
     n = names_for(model).check()
-    assert (n > 0) == (model in ("GearStage", "Drivetrain")), f"{model}: {n} FMI 2.0 variables in arrays"
+    assert (n > 0) == (model in ("GearStage", "Drivetrain", "PlanetaryStage")), f"{model}: {n} FMI 2.0 variables in arrays"
 
 
 @pytest.mark.parametrize("case", CS_CASES, ids=_ids)

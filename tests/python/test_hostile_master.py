@@ -106,6 +106,24 @@ def test_lifecycle_with_the_issue8_mesh_options_is_memcheck_clean(master, scenar
     assert "lifecycle: 0 failures" in r.stdout
 
 
+def test_lifecycle_of_a_rattling_planetary_set_is_memcheck_clean(master, tmp_path):
+    """PlanetaryStage's lifecycle (every API function, FMU state round trips) with the
+    rattle of the matrix scenario planetary_rattle: Integer and Boolean set parameters,
+    rectangular stiffness, TE on two mesh kinds, a planet mesh error, equilibrium start."""
+    fmu = ROOT / "dist" / "PlanetaryStage.fmu"
+    lib, guid = unpacked(fmu, tmp_path)
+    extra = scenario_args(fmu, "planetary_rattle")
+    assert len(extra) >= 2 * 10, "the scenario sets its parameters"
+    r = subprocess.run(
+        ["valgrind", "--tool=memcheck", "--error-exitcode=99", "--leak-check=full",
+         "--errors-for-leak-kinds=definite", *VALGRIND_DIAGNOSTICS,
+         str(master), str(lib), guid, "lifecycle", *io_args(fmu), *extra],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "lifecycle: 0 failures" in r.stdout
+
+
 @pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)
 def test_loading_and_unloading_1000_times_leaks_nothing(master, fmu, tmp_path):
     lib, guid = unpacked(fmu, tmp_path)
