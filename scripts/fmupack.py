@@ -415,7 +415,7 @@ def update_blocks(path, blocks, cmd, check):
     return stale
 
 
-ORDER = ["GearStage", "Shaft", "InductionMotor", "Load", "Drivetrain"]  # as the book's contents
+ORDER = ["GearStage", "PlanetaryStage", "Shaft", "InductionMotor", "Load", "Drivetrain"]  # as the book's contents
 
 
 def fmu_list_md():
