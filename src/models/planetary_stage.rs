@@ -36,6 +36,7 @@ use serde::{Deserialize, Serialize};
 
 pub mod build;
 mod equilibrium;
+mod exchange;
 pub mod set;
 pub mod system;
 mod variables;
@@ -61,6 +62,9 @@ pub struct PlanetaryStage {
     /// taken from the fresh model when a state is restored).
     #[serde(skip)]
     freqs: Vec<(f64, &'static str)>,
+    /// Model Exchange: the start rotation `[t0, L0, L0', L1, L1']` the large coordinates are
+    /// offered relative to ([`exchange`]; unused by Co-Simulation).
+    me_ref: [f64; 5],
 }
 
 impl PlanetaryStage {
@@ -80,7 +84,7 @@ impl PlanetaryStage {
             o[at(vr::flange(f, 2))] = acc[f as usize];
         }
         if let Some(h) = set.held {
-            o[at(vr::SUPPORT + h as u32)] = -v.tau_held(&sys, h);
+            o[at(vr::SUPPORT + h as u32)] = -v.tau_held(&sys, h, self.t);
         }
         let stored = set.kinetic(zd)
             + sys
@@ -130,6 +134,7 @@ impl PlanetaryStage {
         freqs: Vec<(f64, &'static str)>,
     ) -> Self {
         let mode = integ.mode;
+        let y = integ.y;
         let mut ps = PlanetaryStage {
             sys,
             integ,
@@ -137,6 +142,7 @@ impl PlanetaryStage {
             out: vec![],
             mode_before: mode,
             freqs,
+            me_ref: [t, y[L0], y[ZD + L0], y[L1], y[ZD + L1]],
         };
         let held = ps.sys.inputs;
         ps.out = ps.outputs(&held);
@@ -145,9 +151,10 @@ impl PlanetaryStage {
 }
 
 impl Eval {
-    /// The torque the outside and the meshes apply to member `h` (what its support takes).
-    fn tau_held(&self, sys: &Planetary, h: usize) -> f64 {
-        let tau = sys.ports[h].torque(&sys.inputs, 0.0, 0.0);
+    /// The torque the outside and the meshes apply to member `h` at `t` (what its support
+    /// takes; the held member is at rest).
+    fn tau_held(&self, sys: &Planetary, h: usize, t: f64) -> f64 {
+        let tau = sys.ports[h].torque(&sys.inputs, t, 0.0);
         tau + sys.mesh_torques(self)[h]
     }
 }
@@ -281,8 +288,12 @@ impl Model for PlanetaryStage {
         if !mode_ok(&self.mode_before, self.t, &integ.state_at(self.t).0) {
             return Err(bad("previous discrete state is not valid"));
         }
+        if !self.me_ref.iter().all(|v| v.is_finite()) {
+            return Err(bad("Model Exchange reference rotation is not finite"));
+        }
         let mut ps = PlanetaryStage::fresh(sys, integ, self.t, fresh.freqs);
         ps.mode_before = self.mode_before;
+        ps.me_ref = self.me_ref;
         ps.out = ps.outputs(inputs);
         Ok(ps)
     }
@@ -390,6 +401,22 @@ impl Model for PlanetaryStage {
             "{impacts} impacts in the step; {}",
             changed.join(", ")
         ))
+    }
+
+    fn me_states() -> &'static [crate::models::exchange::StateVar] {
+        &exchange::STATES
+    }
+
+    fn me_indicator_count() -> usize {
+        exchange::INDICATORS
+    }
+
+    fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
+        Some(self)
+    }
+
+    fn exchange_mut(&mut self) -> Option<&mut dyn crate::models::exchange::Exchange> {
+        Some(self)
     }
 
     fn output_derivative(&self, v: u32, order: i32, inputs: &[InputSignal]) -> Option<f64> {
