@@ -1215,35 +1215,35 @@
     </ScalarVariable>
     <!-- index 295 -->
     <ScalarVariable name="sunMesh.te.order[1]" valueReference="294" description="order per pinion revolution of transmission error 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="14.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="21.0"/>
     </ScalarVariable>
     <!-- index 296 -->
     <ScalarVariable name="sunMesh.te.order[2]" valueReference="295" description="order per pinion revolution of transmission error 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="28.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="42.0"/>
     </ScalarVariable>
     <!-- index 297 -->
     <ScalarVariable name="sunMesh.te.order[3]" valueReference="296" description="order per pinion revolution of transmission error 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="42.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="63.0"/>
     </ScalarVariable>
     <!-- index 298 -->
     <ScalarVariable name="sunMesh.te.order[4]" valueReference="297" description="order per pinion revolution of transmission error 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="56.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="84.0"/>
     </ScalarVariable>
     <!-- index 299 -->
     <ScalarVariable name="sunMesh.te.order[5]" valueReference="298" description="order per pinion revolution of transmission error 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="70.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="105.0"/>
     </ScalarVariable>
     <!-- index 300 -->
     <ScalarVariable name="sunMesh.te.order[6]" valueReference="299" description="order per pinion revolution of transmission error 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="84.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="126.0"/>
     </ScalarVariable>
     <!-- index 301 -->
     <ScalarVariable name="sunMesh.te.order[7]" valueReference="300" description="order per pinion revolution of transmission error 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="98.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="147.0"/>
     </ScalarVariable>
     <!-- index 302 -->
     <ScalarVariable name="sunMesh.te.order[8]" valueReference="301" description="order per pinion revolution of transmission error 8" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="112.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="168.0"/>
     </ScalarVariable>
     <!-- index 303 -->
     <ScalarVariable name="sunMesh.te.phase[1]" valueReference="302" description="phase of transmission error 1" causality="parameter" variability="fixed" initial="exact">
@@ -1583,35 +1583,35 @@
     </ScalarVariable>
     <!-- index 387 -->
     <ScalarVariable name="ringMesh.te.order[1]" valueReference="386" description="order per pinion revolution of transmission error 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="14.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 388 -->
     <ScalarVariable name="ringMesh.te.order[2]" valueReference="387" description="order per pinion revolution of transmission error 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="28.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="60.0"/>
     </ScalarVariable>
     <!-- index 389 -->
     <ScalarVariable name="ringMesh.te.order[3]" valueReference="388" description="order per pinion revolution of transmission error 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="42.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="90.0"/>
     </ScalarVariable>
     <!-- index 390 -->
     <ScalarVariable name="ringMesh.te.order[4]" valueReference="389" description="order per pinion revolution of transmission error 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="56.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="120.0"/>
     </ScalarVariable>
     <!-- index 391 -->
     <ScalarVariable name="ringMesh.te.order[5]" valueReference="390" description="order per pinion revolution of transmission error 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="70.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 392 -->
     <ScalarVariable name="ringMesh.te.order[6]" valueReference="391" description="order per pinion revolution of transmission error 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="84.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="180.0"/>
     </ScalarVariable>
     <!-- index 393 -->
     <ScalarVariable name="ringMesh.te.order[7]" valueReference="392" description="order per pinion revolution of transmission error 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="98.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="210.0"/>
     </ScalarVariable>
     <!-- index 394 -->
     <ScalarVariable name="ringMesh.te.order[8]" valueReference="393" description="order per pinion revolution of transmission error 8" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="112.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="240.0"/>
     </ScalarVariable>
     <!-- index 395 -->
     <ScalarVariable name="ringMesh.te.phase[1]" valueReference="394" description="phase of transmission error 1" causality="parameter" variability="fixed" initial="exact">
@@ -1951,35 +1951,35 @@
     </ScalarVariable>
     <!-- index 479 -->
     <ScalarVariable name="planetMesh.te.order[1]" valueReference="478" description="order per pinion revolution of transmission error 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="14.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 480 -->
     <ScalarVariable name="planetMesh.te.order[2]" valueReference="479" description="order per pinion revolution of transmission error 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="28.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="60.0"/>
     </ScalarVariable>
     <!-- index 481 -->
     <ScalarVariable name="planetMesh.te.order[3]" valueReference="480" description="order per pinion revolution of transmission error 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="42.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="90.0"/>
     </ScalarVariable>
     <!-- index 482 -->
     <ScalarVariable name="planetMesh.te.order[4]" valueReference="481" description="order per pinion revolution of transmission error 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="56.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="120.0"/>
     </ScalarVariable>
     <!-- index 483 -->
     <ScalarVariable name="planetMesh.te.order[5]" valueReference="482" description="order per pinion revolution of transmission error 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="70.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 484 -->
     <ScalarVariable name="planetMesh.te.order[6]" valueReference="483" description="order per pinion revolution of transmission error 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="84.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="180.0"/>
     </ScalarVariable>
     <!-- index 485 -->
     <ScalarVariable name="planetMesh.te.order[7]" valueReference="484" description="order per pinion revolution of transmission error 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="98.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="210.0"/>
     </ScalarVariable>
     <!-- index 486 -->
     <ScalarVariable name="planetMesh.te.order[8]" valueReference="485" description="order per pinion revolution of transmission error 8" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1000000.0" max="1000000.0" start="112.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="240.0"/>
     </ScalarVariable>
     <!-- index 487 -->
     <ScalarVariable name="planetMesh.te.phase[1]" valueReference="486" description="phase of transmission error 1" causality="parameter" variability="fixed" initial="exact">

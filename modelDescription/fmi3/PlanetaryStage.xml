@@ -228,7 +228,7 @@
     <Float64 name="sunMesh.te.amplitude" valueReference="286" description="transmission error amplitude 1..8" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1.0" max="1.0" start="1e-5 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="8"/>
     </Float64>
-    <Float64 name="sunMesh.te.order" valueReference="294" description="order per pinion revolution of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0">
+    <Float64 name="sunMesh.te.order" valueReference="294" description="order per pinion revolution of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="21.0 42.0 63.0 84.0 105.0 126.0 147.0 168.0">
       <Dimension start="8"/>
     </Float64>
     <Float64 name="sunMesh.te.phase" valueReference="302" description="phase of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
@@ -296,7 +296,7 @@
     <Float64 name="ringMesh.te.amplitude" valueReference="378" description="transmission error amplitude 1..8" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1.0" max="1.0" start="1e-5 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="8"/>
     </Float64>
-    <Float64 name="ringMesh.te.order" valueReference="386" description="order per pinion revolution of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0">
+    <Float64 name="ringMesh.te.order" valueReference="386" description="order per pinion revolution of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="30.0 60.0 90.0 120.0 150.0 180.0 210.0 240.0">
       <Dimension start="8"/>
     </Float64>
     <Float64 name="ringMesh.te.phase" valueReference="394" description="phase of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
@@ -364,7 +364,7 @@
     <Float64 name="planetMesh.te.amplitude" valueReference="470" description="transmission error amplitude 1..8" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1.0" max="1.0" start="1e-5 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="8"/>
     </Float64>
-    <Float64 name="planetMesh.te.order" valueReference="478" description="order per pinion revolution of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="14.0 28.0 42.0 56.0 70.0 84.0 98.0 112.0">
+    <Float64 name="planetMesh.te.order" valueReference="478" description="order per pinion revolution of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1000000.0" max="1000000.0" start="30.0 60.0 90.0 120.0 150.0 180.0 210.0 240.0">
       <Dimension start="8"/>
     </Float64>
     <Float64 name="planetMesh.te.phase" valueReference="486" description="phase of transmission error 1..8" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-1000000000000.0" max="1000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">

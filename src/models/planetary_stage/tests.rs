@@ -83,6 +83,11 @@ fn table_rows_are_numbered_unique_and_the_mesh_maps_find_their_rows() {
         }
     }
     assert_eq!(t[vr::N as usize].name, "N");
+    // Transmission error at mesh order by default: j*z_a of each block's pinion.
+    let start = |n: &str| t.iter().find(|r| r.name == n).unwrap().start.unwrap();
+    assert_eq!(start("sunMesh.te.order[1]"), 21.0);
+    assert_eq!(start("ringMesh.te.order[2]"), 60.0);
+    assert_eq!(start("planetMesh.te.order[1]"), 30.0);
     assert_eq!(
         t[vr::mesh_out(1, 5, 7) as usize].name,
         "ringMesh.impacts[8]"

@@ -459,7 +459,7 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
         within(SOLVER_STEP, parameter("maxStep", Real, 1e-3, "s", "largest internal solver step")),
         choice("solver.method", 1, crate::models::gear_stage::SOLVER_METHODS, "integration method"),
     ];
-    table::join::<{ vr::COUNT as usize }>(&[
+    let mut t = table::join::<{ vr::COUNT as usize }>(&[
         &INPUTS,
         &PORTS,
         &FLANGES,
@@ -474,5 +474,19 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
         &mesh_block!("sunMesh."),
         &mesh_block!("ringMesh."),
         &mesh_block!("planetMesh."),
-    ])
+    ]);
+    // The transmission error at mesh order by default: order j*z_a per revolution of the
+    // block's pinion (sun 21, planet 30, planet 1 30), as GearStage's 14 is its pinion's.
+    let z_a = [21.0, 30.0, 30.0];
+    let mut k = 0;
+    while k < 3 {
+        let first = mesh_map(k, false).vr(mv::TE_ORDER);
+        let mut j = 0;
+        while j < 8 {
+            t[(first + j) as usize].start = Some(z_a[k] * (j + 1) as f64);
+            j += 1;
+        }
+        k += 1;
+    }
+    t
 }
