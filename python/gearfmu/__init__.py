@@ -11,6 +11,8 @@ Modules:
              and its exact mapping to GearStage parameters;
 * `fmu`      a thin fmpy FMU2Slave driver (instantiate once, fmi2Reset between runs) and
              `find_fmu`, which locates GearStage.fmu (`--fmu`, `$GEARFMU_FMU`, dist/);
+* `target`   what a case sets and reads per model (GearStage; `planetary`: a branch of a
+             double-planet set on PlanetaryStage.fmu, the combined-damping study's branch);
 * `params`   `name=value` assignments of FMU variables, typed by the modelDescription;
 * `sweep`    Poincaré samples, statistics and mesh-region fractions over a parameter grid,
              independent runs or up/down continuation carrying the FMU state;

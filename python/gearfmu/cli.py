@@ -1,21 +1,25 @@
-"""gearfmu: nonlinear analysis of a spur gear pair with backlash on GearStage.fmu.
+"""gearfmu: nonlinear analysis of gear meshes with backlash on GearStage.fmu and PlanetaryStage.fmu.
 
     gearfmu bifurcation --case seed003 --omega 0.4:2.0:641 --out out/seed003
     gearfmu poincare    --case seed003 --omega-at 1.092 --out out/seed003
     gearfmu spectrum    --case seed003 --omega-at 1.092 --out out/seed003
     gearfmu resonance   --case seed004 --omega 0.6:1.2:61 --set mesh.k2=2000 --out out/seed004
+    gearfmu resonance   --case seed004-planetary --damping f-gap --omega 0.6:1.2:31
     gearfmu regions     --case seed003 --omega 0.4:2.0:41 --vary f_sr:0:0.6:25 --out out/regions
     gearfmu variables   --filter mesh.k
 
 Every analysis writes CSV next to its PNG in --out (default out/<case>). Cases: seed003 is
 the dimensionless gear pair of Margielewicz, Gąska and Wojnar (2017, Sci. J. Silesian Univ.
 Technol. Ser. Transport 97), Fig. 2; seed004 the rectangular-stiffness gear mesh of the
-combined-damping study (Dynamics of Machines 2009). `--set NAME=VALUE` (repeatable) sets any
+combined-damping study (Dynamics of Machines 2009); seed004-planetary the same mesh as the
+sun - planet mesh of a double-planet planetary set on PlanetaryStage.fmu (carrier held, one
+planet pair, stiff planet and ring meshes), with the study's combined damping variants
+(--damping). `--set NAME=VALUE` (repeatable) sets any
 FMU parameter or input by its modelDescription name on top of the case, e.g. the polynomial
 damping terms mesh.k1..k3 (tooth material) and mesh.k1m..k3m (oil in the gap).
 
-The FMU: --fmu PATH, else $GEARFMU_FMU, else dist/GearStage.fmu of the repository the
-package runs from, else ./dist/GearStage.fmu. `--scheduler tcp://host:8786` runs a sweep on
+The FMU: --fmu PATH, else $GEARFMU_FMU, else dist/GearStage.fmu (PlanetaryStage.fmu for a
+planetary case) of the repository the package runs from, else ./dist/. `--scheduler tcp://host:8786` runs a sweep on
 an existing Dask cluster, `--workers N` on a LocalCluster of N processes, `--serial` here.
 """
 from __future__ import annotations
@@ -34,8 +38,10 @@ import numpy as np
 
 from . import __version__, nondim
 from .fmu import FmuNotFound, find_fmu, model_description
+from .planetary import VARIANTS, PlanetaryTarget
 from .params import SetError, parse_assignments
-from .sweep import Case, Settings, grid, poincare, sweep
+from .sweep import Case, Settings, grid, poincare, sweep, sweep_up_down
+from .target import GearStageTarget
 
 
 def _seed004_gear() -> nondim.Gear:
@@ -59,6 +65,10 @@ CASES: Dict[str, Case] = {
     # --set mesh.k2=... / mesh.k3=... / mesh.k2m=... / mesh.k3m=...
     "seed004": Case(nondim.Dimensionless(h=0.062, alpha=0.0, f_sr=1.0, f_e=0.0, omega=0.9),
                     gear=_seed004_gear(), stiffness=nondim.rectangular(1.569, 0.5879)),
+    # The same mesh as the sun - planet 1 mesh of a double-planet set (PlanetaryStage), the
+    # study's branch; combined damping (--damping, default e-gap: linear + quadratic in the gap).
+    "seed004-planetary": Case(nondim.Dimensionless(h=0.062, alpha=0.0, f_sr=1.0, f_e=0.0, omega=0.9),
+                              target=PlanetaryTarget()),
 }
 
 CASE_HELP = {
@@ -66,17 +76,16 @@ CASE_HELP = {
                "h=0.06, alpha=0.065, f_sr=0.044, f_e=0.1 (chaos near omega=1.092)",
     "seed004": "combined-damping study (Dynamics of Machines 2009): rectangular stiffness (contact ratio 1.569, "
                "k_min/k_max 0.5879), damping ratio 0.062 in contact and gap, f_sr=1",
+    "seed004-planetary": "the same mesh as the sun - planet mesh of a double-planet set (PlanetaryStage.fmu, "
+                         "carrier held, planet and ring meshes 1000x stiffer), combined damping (--damping)",
 }
 
-#: FMU variables the analysis itself sets per point and run; --set refuses them.
-CONTROLLED = {
-    "w_ref": "the excitation frequency: use --omega / --omega-at",
-    "delta_start": "the initial condition of every run (the Lyapunov estimate restarts from it)",
-    "ddelta_start": "the initial condition of every run (the Lyapunov estimate restarts from it)",
-}
+#: FMU variables the analysis itself sets per point and run on GearStage; --set refuses them
+#: (a case's own: `case.target.controlled`).
+CONTROLLED = GearStageTarget.controlled
 
-#: Variables every analysis reads or sets: a FMU without them is not a GearStage.
-REQUIRED = ("mesh.x", "mesh.xdot", "mesh.contact", "mesh.impacts", "w_ref", "delta_start")
+#: Variables every analysis reads or sets on GearStage (a case's own: `case.target.required`).
+REQUIRED = GearStageTarget.required
 
 
 def _fmt(v: Any) -> str:
@@ -85,8 +94,10 @@ def _fmt(v: Any) -> str:
 
 def case_of(a: argparse.Namespace) -> Case:
     """The named case with the command line's overrides: --rtol, --h/--alpha/--f_sr/--f_e,
-    --omega-at and the checked --set assignments (`a.overrides`)."""
+    --damping, --omega-at and the checked --set assignments (`a.overrides`)."""
     base = replace(CASES[a.case], rtol=a.rtol)
+    if getattr(a, "damping", None) is not None:
+        base = replace(base, target=replace(base.target, damping=a.damping))
     nd = base.nd
     for k in ("h", "alpha", "f_sr", "f_e"):
         v = getattr(a, k)
@@ -110,6 +121,9 @@ def title(case: Case) -> str:
     """Plot title: the dimensionless parameters and any --set assignments."""
     nd = case.nd
     t = f"h={nd.h:g}, alpha={nd.alpha:g}, f_sr={nd.f_sr:g}, f_e={nd.f_e:g}"
+    what = case.target.describe(case)
+    if what:
+        t = f"{what}\n{t}"
     if case.overrides:
         t += "\n" + textwrap.fill(", ".join(f"{k}={_fmt(v)}" for k, v in case.overrides), 80)
     return t
@@ -126,7 +140,8 @@ def cmd_bifurcation(a: argparse.Namespace, out: pathlib.Path) -> None:
     from . import plots
 
     case = case_of(a)
-    st = Settings(transient=a.transient, samples=a.samples, per_period=1, lyapunov=a.lyapunov)
+    lyap = a.lyapunov if a.lyapunov is not None else (200 if case.target.lyapunov else 0)
+    st = Settings(transient=a.transient, samples=a.samples, per_period=1, lyapunov=lyap)
     param = a.param
     values = grid(a.values if a.values else a.omega)
     ex = executor_of(a)
@@ -185,16 +200,16 @@ def cmd_resonance(a: argparse.Namespace, out: pathlib.Path) -> None:
     from . import plots
 
     case = case_of(a)
-    st = Settings(transient=a.transient, samples=a.samples, per_period=32)
+    st = Settings(transient=a.transient, samples=a.samples, per_period=32, report="[gearfmu]")
     w = grid(a.omega)
     ex = executor_of(a)
+    t0 = time.time()
     try:
-        up = sweep(case, "omega", w, st, mode="up", executor=ex, fmu=a.fmu_path, progress=_progress("[gearfmu up]"))
-        down = sweep(case, "omega", w, st, mode="down", executor=ex, fmu=a.fmu_path,
-                     progress=_progress("[gearfmu down]"))
+        up, down = sweep_up_down(case, w, st, executor=ex, fmu=a.fmu_path, progress=_progress("[gearfmu up+down]"))
     finally:
         if ex:
             ex.close()
+    print(f"[gearfmu] 2 x {len(w)} points in {time.time() - t0:.1f} s", file=sys.stderr)
     with open(out / "resonance.csv", "w", newline="") as f:
         wr = csv.writer(f)
         wr.writerow(["direction", "omega", "u_max", "u_min", "u_rms", "frac_drive", "frac_gap", "frac_back",
@@ -204,7 +219,11 @@ def cmd_resonance(a: argparse.Namespace, out: pathlib.Path) -> None:
                 s = p.stats["u"]
                 wr.writerow([d, p.value, s["max"], s["min"], s["rms"], p.frac_drive, p.frac_gap, p.frac_back,
                              p.impacts, plots.region(p)])
-    plots.resonance(up, down, out / "resonance.png", title=f"continuation up/down: {title(case)}")
+    if hasattr(case.target, "nu_scales"):
+        plots.resonance_band(up, down, out / "resonance.png", title=f"continuation up/down: {title(case)}",
+                             xlabel="nu_s = omega", scales=case.target.nu_scales())
+    else:
+        plots.resonance(up, down, out / "resonance.png", title=f"continuation up/down: {title(case)}")
     for d, pts in (("up", up), ("down", down)):
         for i in plots.jumps(pts):
             print(f"[gearfmu] jump {d} between omega {pts[i].value:.4f} and {pts[i + 1].value:.4f}", file=sys.stderr)
@@ -279,8 +298,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     fmu_opt = argparse.ArgumentParser(add_help=False)
     fmu_opt.add_argument("--fmu", default=None, metavar="PATH",
-                         help="GearStage.fmu, or a directory holding it (default: $GEARFMU_FMU, else the "
-                              "repository's dist/, else ./dist/)")
+                         help="the case's FMU (GearStage.fmu; PlanetaryStage.fmu for a planetary case), or a "
+                              "directory holding it (default: $GEARFMU_FMU, else the repository's dist/, "
+                              "else ./dist/)")
 
     common = argparse.ArgumentParser(add_help=False, parents=[fmu_opt])
     g = common.add_argument_group("case")
@@ -289,6 +309,9 @@ def build_parser() -> argparse.ArgumentParser:
     for k, what in (("h", "damping ratio"), ("alpha", "stiffness modulation"), ("f_sr", "static load per half gap"),
                     ("f_e", "transmission-error amplitude per half gap")):
         g.add_argument(f"--{k}", type=float, default=None, help=f"{what} (overrides the case)")
+    g.add_argument("--damping", default=None, choices=list(VARIANTS),
+                   help="planetary case only: the combined damping variant of the sun mesh; "
+                        + "; ".join(f"{k}: {v}" for k, v in VARIANTS.items()) + " (default: e-gap)")
     g.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=VALUE",
                    help="set any FMU parameter or input by its modelDescription name, after the case's "
                         "mapping, in every FMU instance of the run (Dask workers too); repeatable; the value "
@@ -331,8 +354,9 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--param", default="omega", choices=["omega", "h", "alpha", "f_sr", "f_e"],
                    help="the swept parameter (default: %(default)s; others at --omega-at)")
     b.add_argument("--values", type=_grid_arg, default=None, help="grid a:b:n of --param (default: --omega)")
-    b.add_argument("--lyapunov", type=int, default=200,
-                   help="renormalisations per point, 0: none (default: %(default)s)")
+    b.add_argument("--lyapunov", type=int, default=None,
+                   help="renormalisations per point, 0: none (default: 200; 0 on a planetary case, whose "
+                        "section state is more than (u, u'))")
     add("poincare", [common, omega_at, n_opt], "Poincaré section of one run: poincare_OMEGA.csv/png")
     add("spectrum", [common, omega_at, n_opt], "amplitude spectrum of u: spectrum_OMEGA.csv/png")
     add("resonance", [common, omega_grid, samples, execution],
@@ -349,24 +373,30 @@ def build_parser() -> argparse.ArgumentParser:
 def _check_fmu(a: argparse.Namespace) -> None:
     """Finds the FMU (a.fmu_path) and, for analyses, checks it and the --set assignments
     (a.overrides); errors go through the subcommand's parser (exit status 2)."""
+    target = CASES[a.case].target if a.command != "variables" else GearStageTarget()
     try:
-        a.fmu_path = find_fmu(a.fmu)
+        a.fmu_path = find_fmu(a.fmu, target.fmu_name)
     except FmuNotFound as err:
         a.parser.error(str(err))
     md = model_description(a.fmu_path)
     if a.command == "variables":
         return
     names = {v.name for v in md.modelVariables}
-    missing = [n for n in REQUIRED if n not in names]
+    missing = [n for n in target.required if n not in names]
     if missing:
-        a.parser.error(f"{a.fmu_path} is not a GearStage FMU (no variable {', '.join(missing)})")
+        a.parser.error(f"{a.fmu_path} is not a {target.model} FMU (no variable {', '.join(missing)})")
+    if a.damping is not None and not hasattr(target, "damping"):
+        a.parser.error(f"--damping: case {a.case} has no damping variants (a planetary case has)")
+    if a.command == "bifurcation" and not target.lyapunov and (a.lyapunov or 0) > 0:
+        a.parser.error(f"--lyapunov: not available on {target.model} (the restart from (u, u') at a section "
+                       "needs the whole state): use --lyapunov 0")
     try:
         a.overrides = parse_assignments(a.sets, md)
     except SetError as err:
         a.parser.error(f"--set: {err}")
     for k, _ in a.overrides:
-        if k in CONTROLLED:
-            a.parser.error(f"--set {k}: the analysis sets it ({CONTROLLED[k]})")
+        if k in target.controlled:
+            a.parser.error(f"--set {k}: the analysis sets it ({target.controlled[k]})")
     if a.overrides:
         mapped = CASES[a.case].start_values()
         for k, v in a.overrides:

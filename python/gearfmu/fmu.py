@@ -1,7 +1,8 @@
 """Thin driver of a packaged FMU through fmpy's FMU2Slave: instantiated once, reused for
 every run with fmi2Reset. Times are passed as exact communication points by the caller.
 
-`find_fmu` locates GearStage.fmu: an explicit path (the command's `--fmu`), else the
+`find_fmu` locates GearStage.fmu (or another model's FMU by its file name, e.g.
+PlanetaryStage.fmu for a planetary case): an explicit path (the command's `--fmu`), else the
 environment variable `GEARFMU_FMU`, else `dist/GearStage.fmu` of the source tree this package
 runs from (a repository checkout or an editable install), else `./dist/GearStage.fmu`.
 """
@@ -15,7 +16,7 @@ from typing import Any, Mapping, Optional, Sequence, Union
 
 PathLike = Union[str, "os.PathLike[str]"]
 
-#: The environment variable naming GearStage.fmu (or a directory holding it).
+#: The environment variable naming the FMU (or a directory holding it).
 ENV_FMU = "GEARFMU_FMU"
 FMU_NAME = "GearStage.fmu"
 
@@ -28,44 +29,44 @@ GEARSTAGE = str((ROOT or pathlib.Path.cwd()) / "dist" / FMU_NAME)
 
 
 class FmuNotFound(FileNotFoundError):
-    """No GearStage FMU where `find_fmu` looked; the message says where and what to do."""
+    """No FMU where `find_fmu` looked; the message says where and what to do."""
 
 
-def _resolve(p: PathLike) -> Optional[pathlib.Path]:
-    """`p` itself if it is a file, `p/GearStage.fmu` if `p` is a directory holding one."""
+def _resolve(p: PathLike, name: str = FMU_NAME) -> Optional[pathlib.Path]:
+    """`p` itself if it is a file, `p/<name>` if `p` is a directory holding one."""
     path = pathlib.Path(p).expanduser()
     if path.is_dir():
-        path = path / FMU_NAME
+        path = path / name
     return path.resolve() if path.is_file() else None
 
 
-def find_fmu(path: Optional[PathLike] = None) -> str:
-    """The GearStage FMU to run, as an absolute path.
+def find_fmu(path: Optional[PathLike] = None, name: str = FMU_NAME) -> str:
+    """The FMU to run (file name `name`, default GearStage.fmu), as an absolute path.
 
-    `path` (a file, or a directory holding GearStage.fmu) wins; without it the environment
-    variable `GEARFMU_FMU` (same forms); without that `dist/GearStage.fmu` of the repository
-    the package runs from, then `dist/GearStage.fmu` under the current directory. A path that
+    `path` (a file, or a directory holding `name`) wins; without it the environment
+    variable `GEARFMU_FMU` (same forms); without that `dist/<name>` of the repository
+    the package runs from, then `dist/<name>` under the current directory. A path that
     is given (argument or variable) but does not exist is an error, not skipped. Raises
     `FmuNotFound` with the places tried."""
     if path is not None and str(path) != "":
-        found = _resolve(path)
+        found = _resolve(path, name)
         if found is None:
-            raise FmuNotFound(f"no FMU at {path!s} (--fmu takes GearStage.fmu or a directory holding it)")
+            raise FmuNotFound(f"no FMU at {path!s} (--fmu takes {name} or a directory holding it)")
         return str(found)
     env = os.environ.get(ENV_FMU, "")
     if env:
-        found = _resolve(env)
+        found = _resolve(env, name)
         if found is None:
-            raise FmuNotFound(f"no FMU at {env} (from ${ENV_FMU}: GearStage.fmu or a directory holding it)")
+            raise FmuNotFound(f"no FMU at {env} (from ${ENV_FMU}: {name} or a directory holding it)")
         return str(found)
     tried = []
     for d in ([ROOT / "dist"] if ROOT else []) + [pathlib.Path.cwd() / "dist"]:
-        tried.append(str(d / FMU_NAME))
-        found = _resolve(d)
+        tried.append(str(d / name))
+        found = _resolve(d, name)
         if found is not None:
             return str(found)
     raise FmuNotFound(
-        f"no {FMU_NAME} found (tried {', '.join(dict.fromkeys(tried))}): pass --fmu PATH or set "
+        f"no {name} found (tried {', '.join(dict.fromkeys(tried))}): pass --fmu PATH or set "
         f"${ENV_FMU} to the FMU (or its directory); in the gearfmu repository scripts/build-fmus "
         "builds it into dist/")
 
@@ -179,10 +180,10 @@ class Slave:
 _CACHE: dict = {}
 
 
-def cached_slave(fmu: Optional[PathLike] = None) -> Slave:
-    """The process's instance of `fmu` (default: `find_fmu()`), one per process and FMU path:
-    a Dask worker instantiates once and reuses it, with fmi2Reset between runs."""
-    key = find_fmu(fmu)
+def cached_slave(fmu: Optional[PathLike] = None, name: str = FMU_NAME) -> Slave:
+    """The process's instance of `fmu` (default: `find_fmu(None, name)`), one per process and
+    FMU path: a Dask worker instantiates once and reuses it, with fmi2Reset between runs."""
+    key = find_fmu(fmu, name)
     s = _CACHE.get(key)
     if s is None:
         s = _CACHE[key] = Slave(key, name="gearfmu-worker")

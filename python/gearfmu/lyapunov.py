@@ -35,10 +35,17 @@ if TYPE_CHECKING:
     from .sweep import Case
 
 
+def _check(case: "Case") -> None:
+    if not case.target.lyapunov:
+        raise ValueError(f"no Lyapunov exponent on {case.target.model}: the section state (u, u') is not the "
+                         "whole state of the model, so the restart through delta_start does not apply")
+
+
 def largest(case: "Case", transient: int = 300, n: int = 300, every: int = 1, d0: float = 1e-7,
             fmu: Optional[PathLike] = None) -> float:
     """Largest Lyapunov exponent (per unit tau) of `case` after `transient` periods, from
     `n` renormalisations `every` periods apart, initial separation `d0` (per half gap)."""
+    _check(case)
     slave = cached_slave(fmu)
     T = nondim.period(case.nd, case.gear)
     slave.start(case.start_values())
@@ -50,6 +57,7 @@ def largest(case: "Case", transient: int = 300, n: int = 300, every: int = 1, d0
 def from_section(slave: Slave, case: "Case", n: int = 300, every: int = 1, d0: float = 1e-7) -> float:
     """Largest exponent from the slave's current state, which must be at a Poincaré section
     of `case`; the slave is left on the reference trajectory, `n*every` periods later."""
+    _check(case)
     gear = case.gear
     T = nondim.period(case.nd, gear)
     T_tau = 2.0 * math.pi / case.nd.omega

@@ -121,6 +121,41 @@ def resonance(up: Sequence["Point"], down: Sequence["Point"], path: PathLike, ti
     plt.close(fig)
 
 
+def resonance_band(up: Sequence["Point"], down: Sequence["Point"], path: PathLike, title: str = "",
+                   xlabel: str = "omega", scales: "tuple | None" = None) -> None:
+    """Up and down resonance curves of max u and min u (the paper's y_max, y_min: y = (u - 1) b),
+    points coloured by mesh region, the flank edges u = 1 and u = -1 dashed, jumps of max u
+    marked; `scales = (nu_max/nu_s, nu_min/nu_s)` adds the two further abscissa scales of the
+    combined-damping study (the frequency per the C_max and per the C_min natural frequency)."""
+    fig, ax = plt.subplots(figsize=(8, 5.2 if scales else 4.5))
+    for pts, lab, c, m in ((up, "up", "C0", "^"), (down, "down", "C3", "v")):
+        x = [p.value for p in pts]
+        cols = [REGION_COLOURS[region(p)] for p in pts]
+        for key, ls in (("max", "-"), ("min", "--")):
+            y = [p.stats["u"][key] for p in pts]
+            ax.plot(x, y, ls, color=c, lw=0.8, label=f"{key} u, sweep {lab}")
+            ax.scatter(x, y, c=cols, marker=m, s=12, zorder=3)
+        ymax = [p.stats["u"]["max"] for p in pts]
+        for i in jumps(pts, "max"):
+            ax.annotate("", xy=(x[i + 1], ymax[i + 1]), xytext=(x[i], ymax[i]),
+                        arrowprops=dict(arrowstyle="->", color=c, lw=1.2))
+    for e in (1.0, -1.0):
+        ax.axhline(e, color="k", lw=0.5, ls=":")
+    for r, col in REGION_COLOURS.items():
+        ax.scatter([], [], color=col, label=REGION_NAMES[r])
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("u = x/b of the observed mesh")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=6.5, ncol=2)
+    if scales:
+        for k, (f, lab) in enumerate(zip(scales, ("nu_max (C_max)", "nu_min (C_min)"))):
+            sx = ax.secondary_xaxis(-0.16 - 0.13 * k, functions=(lambda v, f=f: v * f, lambda v, f=f: v / f))
+            sx.set_xlabel(lab, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
 def region_map(xs: "Values", ys: "Values", classes: Sequence[Sequence[int]], path: PathLike,
                xlabel: str, ylabel: str, title: str = "") -> None:
     """Map of the mesh regions `classes[j][i]` (see `region`) over `xs` (columns) and `ys` (rows)."""

@@ -6,7 +6,7 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from .fmu import PathLike, cached_slave
+from .fmu import PathLike
 from .sweep import Case, Settings, sample
 
 
@@ -15,7 +15,7 @@ def amplitude(case: Case, periods: int = 256, per_period: int = 32, transient: i
     """(frequencies per omega_0, single-sided amplitudes of u - mean): `periods` whole
     excitation periods sampled `per_period` times (no window: the record is periodic for a
     periodic response, so mesh harmonics fall on bins)."""
-    slave = cached_slave(fmu)
+    slave = case.slave(fmu)
     slave.start(case.start_values())
     _, (u, _) = sample(slave, case, Settings(transient=transient, samples=periods, per_period=per_period))
     n = len(u)

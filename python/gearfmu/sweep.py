@@ -1,5 +1,6 @@
-"""Parameter sweeps on GearStage in the dimensionless form of Margielewicz, Gąska and Wojnar
-(2017) (see `nondim`).
+"""Parameter sweeps in the dimensionless form of Margielewicz, Gąska and Wojnar (2017) (see
+`nondim`), on GearStage or on another model through the case's `target` (`target.py`: the
+FMU, the observed mesh, the tuned frequency parameters and the scales).
 
 Per point: after `transient` excitation periods, `samples` periods are sampled `per_period`
 times each. Returned: the Poincaré section (u, u' once per period, at mesh phase = 0 mod 2 pi),
@@ -7,11 +8,12 @@ max/min/rms of u, u' and any further outputs (over the sampled points), the frac
 sampled points on the drive flank, in the gap and on the back flank (the three mesh regions
 of the combined-damping study: normal mesh, tooth separation, back-flank mesh; a sampled
 fraction, accurate to about 1/(samples*per_period)), and the number of contact onsets
-(`mesh.impacts`, counted exactly by the FMU's event location).
+(`mesh.impacts`, counted exactly by the FMU's event location). `u = x/b` is the observed
+mesh's deflection per half gap (GearStage's `mesh.x`; a planetary case's `sunMesh.x[n]`).
 
 Two modes: independent runs (every point from the same initial condition, any order, any
-executor) and continuation (`up`/`down`: one FMU run through the sorted grid, `w_ref` tuned at
-a Poincaré section between points, so the state of the last point starts the next one and
+executor) and continuation (`up`/`down`: one FMU run through the sorted grid, the target's
+frequency parameters (`w_ref`) tuned at a Poincaré section between points, so the state of the last point starts the next one and
 jumps and hysteresis show). Only `omega` can be continued in one run (the one tunable
 parameter); other parameters are swept independently.
 
@@ -28,6 +30,7 @@ import numpy as np
 
 from . import nondim
 from .fmu import PathLike, Slave, cached_slave
+from .target import GearStageTarget
 
 #: Grid values: a sequence of floats or a 1-d array.
 Values = Union[Sequence[float], np.ndarray]
@@ -47,6 +50,8 @@ class Case:
     stiffness: Optional[tuple] = None
     #: FMU start values (name, value) set after `nondim.to_fmu`'s, so they win.
     overrides: Tuple[Tuple[str, Any], ...] = ()
+    #: The model the case runs on (`target.GearStageTarget`, `planetary.PlanetaryTarget`).
+    target: Any = GearStageTarget()
 
     def with_param(self, name: str, value: float) -> "Case":
         """The case with the dimensionless parameter `name` (h, alpha, f_sr, f_e, omega) = `value`."""
@@ -60,11 +65,28 @@ class Case:
         return replace(self, overrides=tuple(merged.items()))
 
     def start_values(self) -> Dict[str, Any]:
-        """FMU start values: the mapping of `nondim.to_fmu`, then `overrides`."""
-        p = nondim.to_fmu(self.nd, self.gear, self.u0, self.udot0, self.rtol,
-                          stiffness=self.stiffness)
+        """FMU start values: the target's mapping (GearStage: `nondim.to_fmu`), then `overrides`."""
+        p = self.target.start_values(self)
         p.update(self.overrides)
         return p
+
+    def period(self) -> float:
+        """Excitation (mesh) period [s]."""
+        return self.target.period(self)
+
+    @property
+    def b(self) -> float:
+        """Half gap of the observed mesh [m] (u = x/b)."""
+        return self.target.b(self)
+
+    @property
+    def omega0(self) -> float:
+        """Natural frequency of the dimensionless form [rad/s] (tau = omega0 t)."""
+        return self.target.omega0(self)
+
+    def slave(self, fmu: Optional[PathLike] = None) -> Slave:
+        """This process's cached instance of the target's FMU (`fmu`: a path, default found by name)."""
+        return cached_slave(fmu, self.target.fmu_name)
 
 
 @dataclass(frozen=True)
@@ -79,6 +101,9 @@ class Settings:
     outputs: tuple = ()
     lyapunov: int = 0
     lyapunov_every: int = 1
+    #: Non-empty: a continuation prints a line per point to stderr with this prefix (the
+    #: executor reports whole jobs only, and a continuation is one job).
+    report: str = ""
 
 
 @dataclass
@@ -113,11 +138,12 @@ def _advance(slave: Slave, t0: float, T: float, n: int) -> None:
 def sample(slave: Slave, case: Case, settings: Settings) -> Tuple[Point, Tuple[np.ndarray, np.ndarray]]:
     """Runs the transient and the sampled periods from the slave's current time (a section
     point); returns a Point (param/value left for the caller) and all samples (u, u')."""
-    gear = case.gear
-    T = nondim.period(case.nd, gear)
-    names = ["mesh.x", "mesh.xdot"] + list(settings.outputs)
+    tg = case.target
+    T = case.period()
+    b, omega0 = case.b, case.omega0
+    names = [tg.x, tg.xdot] + list(settings.outputs)
     vr = slave.vr(names)
-    vr_int = slave.vr(["mesh.contact", "mesh.impacts"])
+    vr_int = slave.vr([tg.contact, tg.impacts])
     t0 = slave.t
     _advance(slave, t0, T, settings.transient)
     t1 = t0 + settings.transient * T
@@ -131,8 +157,8 @@ def sample(slave: Slave, case: Case, settings: Settings) -> Tuple[Point, Tuple[n
         vals[k - 1] = slave.get(vr)
         contact[k - 1] = slave.get_int(vr_int)[0]
     imp1 = slave.get_int(vr_int)[1]
-    u = vals[:, 0] / gear.b
-    udot = vals[:, 1] / (gear.b * gear.omega0)
+    u = vals[:, 0] / b
+    udot = vals[:, 1] / (b * omega0)
     sec = slice(settings.per_period - 1, None, settings.per_period)
     stats = {}
     cols = {"u": u, "udot": udot}
@@ -149,7 +175,7 @@ def sample(slave: Slave, case: Case, settings: Settings) -> Tuple[Point, Tuple[n
 def run_point(case: Case, settings: Settings, param: str, value: float,
               fmu: Optional[PathLike] = None) -> Point:
     """One independent point: reset, start from the case's initial condition."""
-    slave = cached_slave(fmu)
+    slave = case.slave(fmu)
     c = case.with_param(param, value)
     slave.start(c.start_values())
     p, _ = sample(slave, c, settings)
@@ -167,20 +193,26 @@ def _lyapunov(slave: Slave, case: Case, settings: Settings, p: Point) -> None:
 
 def run_continuation(case: Case, settings: Settings, values: Values,
                      fmu: Optional[PathLike] = None) -> List[Point]:
-    """Continuation in omega over `values` in the given order: one run, w_ref tuned at a
-    Poincaré section between points (the state carries over)."""
-    slave = cached_slave(fmu)
+    """Continuation in omega over `values` in the given order: one run, the target's frequency
+    parameters (`w_ref`) tuned at a Poincaré section between points (the state carries over)."""
+    slave = case.slave(fmu)
     out = []
     for i, w in enumerate(values):
         c = case.with_param("omega", w)
         if i == 0:
             slave.start(c.start_values())
         else:
-            slave.set("w_ref", nondim.w_ref(c.nd, c.gear))
+            for name, v in c.target.tune(c):
+                slave.set(name, v)
         p, _ = sample(slave, c, settings)
         p.param, p.value = "omega", float(w)
         _lyapunov(slave, c, settings, p)
         out.append(p)
+        if settings.report:
+            import sys
+
+            print(f"{settings.report} {i + 1}/{len(values)} omega={w:.4f} max u={p.stats['u']['max']:.4f} "
+                  f"min u={p.stats['u']['min']:.4f}", file=sys.stderr, flush=True)
     return out
 
 
@@ -197,7 +229,7 @@ def run_chunk(job: tuple) -> List[Point]:
 def poincare(case: Case, n: int = 2000, transient: int = 300,
              fmu: Optional[PathLike] = None) -> Tuple[np.ndarray, np.ndarray]:
     """The Poincaré section of one run: `n` points (u, u') once per excitation period."""
-    slave = cached_slave(fmu)
+    slave = case.slave(fmu)
     slave.start(case.start_values())
     p, _ = sample(slave, case, Settings(transient=transient, samples=n, per_period=1))
     return p.u, p.udot
@@ -216,7 +248,8 @@ def sweep(case: Case, param: str, values: Values, settings: Settings = Settings(
           chunk: int = 8, progress: Optional[Callable[[str], None]] = None) -> List[Point]:
     """Runs `param` over `values`. mode: 'independent', 'up' or 'down' (continuation in
     omega, sorted ascending or descending). `executor`: None (serial, this process) or an
-    `executor.DaskExecutor`; `fmu`: GearStage.fmu (default `fmu.find_fmu()`). Returns the
+    `executor.DaskExecutor`; `fmu`: the target's FMU (default `fmu.find_fmu(None,
+    case.target.fmu_name)`, GearStage.fmu for a GearStage case). Returns the
     Points in grid order (continuation: sweep order)."""
     from .executor import SerialExecutor
     from .fmu import find_fmu
@@ -233,5 +266,22 @@ def sweep(case: Case, param: str, values: Values, settings: Settings = Settings(
         jobs = [("continuation", case, settings, param, vs, None)]
     else:
         raise ValueError(f"mode must be independent, up or down, got {mode!r}")
-    results = ex.map(run_chunk, jobs, find_fmu(fmu), progress=progress, sizes=[len(j[4]) for j in jobs])
+    results = ex.map(run_chunk, jobs, find_fmu(fmu, case.target.fmu_name), progress=progress, sizes=[len(j[4]) for j in jobs])
     return [p for r in results for p in r]
+
+
+def sweep_up_down(case: Case, values: Values, settings: Settings = Settings(), executor: Any = None,
+                  fmu: Optional[PathLike] = None,
+                  progress: Optional[Callable[[str], None]] = None) -> Tuple[List[Point], List[Point]]:
+    """(up, down): the two continuations in omega of `sweep(..., mode='up')` and
+    `mode='down'`, submitted together (on a Dask executor they run side by side)."""
+    from .executor import SerialExecutor
+    from .fmu import find_fmu
+
+    values = [float(v) for v in values]
+    jobs = [("continuation", case, replace(settings, report=settings.report and f"{settings.report} {m}"),
+             "omega", sorted(values, reverse=(m == "down")), None) for m in ("up", "down")]
+    ex = executor or SerialExecutor()
+    up, down = ex.map(run_chunk, jobs, find_fmu(fmu, case.target.fmu_name), progress=progress,
+                      sizes=[len(values)] * 2)
+    return up, down
