@@ -220,9 +220,9 @@ impl Model for PlanetaryStage {
         if !y.iter().all(|v| v.is_finite()) {
             return Err(ModelError::var("w_start", "the start state is not finite"));
         }
-        let (nominal, rel) = equilibrium::tolerances(&sys, &y, rtol);
-        let freqs = equilibrium::natural_frequencies(&sys)?;
         let mode = sys.consistent_mode(None, t0, &y);
+        let (nominal, rel) = equilibrium::tolerances(&sys, &mode, t0, &y, rtol);
+        let freqs = equilibrium::natural_frequencies(&sys)?;
         let mut integ = Integrator::new(&sys, t0, y, mode, rel, nominal * rtol, max_step);
         integ.method = method;
         Ok(PlanetaryStage::fresh(sys, integ, t0, freqs))

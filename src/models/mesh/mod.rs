@@ -296,6 +296,11 @@ pub struct MeshCoupling {
     /// (both 0 until `w_ref` is tuned, so `theta = w_ref*t` bit for bit).
     pub theta_off: f64,
     pub t_off: f64,
+    /// Excitation angle the mesh lags behind the one it is given \[rad\]: it sees
+    /// `theta - theta_shift` (0 but in a planetary set, whose planet `n` meshes as planet 1's
+    /// did `theta_shift` earlier: stiffness, transmission error and backlash alike).
+    #[serde(default)]
+    pub theta_shift: f64,
     pub phase0: f64,
     pub stiffness: Stiffness,
     pub te: TransmissionError,
@@ -376,6 +381,7 @@ impl MeshCoupling {
             time_driven: exc == 2.0,
             w_ref,
             theta_off: 0.0,
+            theta_shift: 0.0,
             t_off: 0.0,
             phase0,
             stiffness,
@@ -500,9 +506,12 @@ impl MeshCoupling {
     #[inline]
     pub fn theta(&self, t: f64, phi_a: f64, w_a: f64) -> (f64, f64) {
         if self.time_driven {
-            (self.theta_off + self.w_ref * (t - self.t_off), self.w_ref)
+            (
+                self.theta_off + self.w_ref * (t - self.t_off) - self.theta_shift,
+                self.w_ref,
+            )
         } else {
-            (phi_a, w_a)
+            (phi_a - self.theta_shift, w_a)
         }
     }
 

@@ -301,11 +301,14 @@ fn effective_mass(sys: &Planetary, k: usize) -> f64 {
 }
 
 /// One mesh law per slot: the block's parameters, validated once per kind (errors name the
-/// block's variable), with planet `n`'s phase lag `2 pi gamma` subtracted from `mesh.phase0`
-/// (Parker and Lin 2004: sun meshes `gamma_sn = frac(z_s psi_n/(2 pi))`, ring meshes
-/// `gamma_rn = frac(-z_r psi_n/(2 pi))`, planet meshes as their sun meshes, plus the lag of
-/// the kind behind the sun mesh within planet 1, [`idler_lag`]) and the random backlash seed
-/// advanced by `n` (each planet's own noise path).
+/// block's variable), planet `n`'s lagging by `theta_shift` (its meshes are planet 1's at the
+/// excitation angle `theta - theta_shift`: stiffness, transmission error and varying backlash
+/// alike) and with the random backlash seed advanced by `n` (each planet's own noise path).
+/// Sun meshes lag by the planet angle `psi_n` (a feature of the sun reaches planet `n` that
+/// much later), which is the mesh lag `gamma_sn = frac(z_s psi_n/(2 pi))` of Parker and Lin
+/// (2004) in mesh phase; ring and planet meshes by their mesh lag over `z_a`,
+/// `2 pi (gamma + lag)/z_a`, with `gamma_rn = frac(-z_r psi_n/(2 pi))` (planet meshes: as their
+/// sun meshes) and `lag` the kind's lag behind the sun mesh within a planet ([`idler_lag`]).
 fn mesh_laws(
     values: &[f64],
     strings: &[String],
@@ -313,10 +316,8 @@ fn mesh_laws(
     set: &Set,
 ) -> Result<Vec<MeshCoupling>, ModelError> {
     let kinds = if set.double { 3 } else { 2 };
-    let zs = set.z[0] as u32;
-    let zr = set.z[3] as u32;
-    let gamma_s = sun_planet_phases(zs, &set.angles);
-    let gamma_r = ring_planet_phases(zr, &set.angles);
+    let gamma_s = sun_planet_phases(set.z[0] as u32, &set.angles);
+    let gamma_r = ring_planet_phases(set.z[3] as u32, &set.angles);
     let (lag_p, lag_r) = pair_lags(set);
     let mut local = values.to_vec();
     let mut out = Vec::with_capacity(SLOTS);
@@ -330,10 +331,7 @@ fn mesh_laws(
                 table: &TABLE,
                 map,
             })?;
-            if k == RING
-                && law.stiffness_row != mv::K_MEAN
-                && v[map.vr(mv::FROM_GEOMETRY) as usize] != 0.0
-            {
+            if k == RING && v[map.vr(mv::FROM_GEOMETRY) as usize] != 0.0 {
                 return Err(ModelError::var(
                     TABLE[map.vr(mv::FROM_GEOMETRY) as usize].name,
                     "the ISO 6336 stiffness of this library is for external gears; give the ring mesh's stiffness directly",
@@ -342,27 +340,21 @@ fn mesh_laws(
             Ok(law)
         };
         let base = params(values)?;
-        if k >= kinds {
-            out.extend(std::iter::repeat_n(base, MAX_PLANETS));
-            continue;
-        }
-        let (gamma, lag) = match k {
-            SUN => (&gamma_s, 0.0),
-            RING => (&gamma_r, lag_r),
-            _ => (&gamma_s, lag_p),
-        };
-        let phase0 = map.vr(mv::PHASE0) as usize;
         let seed = map.vr(mv::NOISE_SEED) as usize;
         for p in 0..MAX_PLANETS {
-            let Some(g) = gamma.get(p) else {
+            if k >= kinds || p >= set.n {
                 out.push(base.clone());
                 continue;
-            };
-            local[phase0] = values[phase0] - TAU * (g + lag);
+            }
             local[seed] = values[seed] + p as f64;
-            out.push(params(&local)?);
+            let mut law = params(&local)?;
+            law.theta_shift = match k {
+                SUN => set.angles[p],
+                RING => TAU * (gamma_r[p] + lag_r) / law.z_a,
+                _ => TAU * (gamma_s[p] + lag_p) / law.z_a,
+            };
+            out.push(law);
         }
-        local[phase0] = values[phase0];
         local[seed] = values[seed];
     }
     Ok(out)

@@ -207,19 +207,25 @@ pub(super) fn natural_frequencies(sys: &Planetary) -> Result<Vec<(f64, &'static 
 }
 
 /// Tolerance scales: angles, speeds and energies relative; the deflection coordinates
-/// absolute at the mesh length scale `L = max(sum |TE|, 1 um)` and its rate at the fastest
+/// absolute at the mesh length scale `L = max(sum |TE|, F/k, 1 um)` over the meshes (`F/k`
+/// the spring deflection of the start state, the static one when the set starts in
+/// equilibrium: as GearStage's `F_s/k`; not the backlash offset, which `delta` carries but
+/// the error of the spring deflection does not depend on) and their rates at the fastest
 /// mesh frequency. Returns `(nominal, rel)`.
-pub(super) fn tolerances(sys: &Planetary, y: &State, rtol: f64) -> (State, State) {
+pub(super) fn tolerances(
+    sys: &Planetary,
+    mode: &SetMode,
+    t0: f64,
+    y: &State,
+    rtol: f64,
+) -> (State, State) {
+    let v = sys.eval(mode, t0, y);
     let mut l: f64 = 1e-6;
     let mut w_n: f64 = 0.0;
     for s in sys.slots() {
         let m = &sys.meshes[s];
-        l = l.max(m.length_scale(0.0));
+        l = l.max(m.length_scale(v.mesh[s].force.f));
         w_n = w_n.max((m.k_ref() / sys.m_red[s / MAX_PLANETS]).sqrt());
-    }
-    for s in sys.slots() {
-        let (d, _) = sys.deflection(s, y);
-        l = l.max(d.abs());
     }
     let w0 = (0..NZ).map(|i| y[ZD + i].abs()).fold(1.0, f64::max);
     let e_ref = sys

@@ -307,3 +307,46 @@ fn w_ref_is_tunable_per_mesh_kind_and_keeps_the_phases_continuous() {
         Some("N")
     );
 }
+
+/// Planet n's meshes are planet 1's at the excitation angle theta - shift: the transmission
+/// error at mesh order (at rest, x = -e) follows the Parker-Lin phases of a sequentially
+/// phased set (z_s 20, z_p 28, z_r 76: gamma_sn = 0, 2/3, 1/3), the ring mesh with its lag of
+/// 1/2 behind the sun mesh (even z_p).
+#[test]
+fn transmission_errors_carry_the_mesh_phases_of_the_planets() {
+    let mut v = defaults();
+    for (name, x) in [("z_s", 20.0), ("z_p", 28.0), ("z_r", 76.0)] {
+        set(&mut v, name, x);
+    }
+    let a = 1e-5;
+    set(&mut v, "sunMesh.te.amplitude[1]", a);
+    set(&mut v, "sunMesh.te.order[1]", 20.0);
+    set(&mut v, "ringMesh.te.amplitude[1]", a);
+    set(&mut v, "ringMesh.te.order[1]", 28.0);
+    let u = inputs([0.0; 3]);
+    let m = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+    let tau = std::f64::consts::TAU;
+    for n in 0..3usize {
+        let gamma_s = (20.0 * n as f64 / 3.0).rem_euclid(1.0);
+        let gamma_r = (-76.0 * n as f64 / 3.0).rem_euclid(1.0);
+        // e = a sin(order*(theta - shift)) at theta = 0; in mesh phase -2 pi gamma.
+        let e_s = a * (-tau * gamma_s).sin();
+        let e_r = a * (-tau * (gamma_r + 0.5)).sin();
+        let x_s = out(&m, &format!("sunMesh.x[{}]", n + 1), &u);
+        let x_r = out(&m, &format!("ringMesh.x[{}]", n + 1), &u);
+        assert!(
+            (x_s + e_s).abs() < 1e-12 * a,
+            "planet {n}: {x_s} vs {}",
+            -e_s
+        );
+        assert!(
+            (x_r + e_r).abs() < 1e-12 * a,
+            "planet {n}: {x_r} vs {}",
+            -e_r
+        );
+        assert!(
+            (gamma_s - gamma_r).abs() < 1e-12,
+            "assembly: gamma_sn = gamma_rn"
+        );
+    }
+}
