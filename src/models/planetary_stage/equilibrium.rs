@@ -3,7 +3,6 @@
 use super::set::*;
 use super::system::*;
 use super::*;
-use crate::physics::backlash::Contact;
 use nalgebra::{DMatrix, DVector};
 
 /// Incidence `c` of slot `s` on the coordinates: `delta_s = c . z`.
@@ -53,12 +52,14 @@ fn active(set: &Set) -> Vec<usize> {
 }
 
 /// Starts `y` (the rigid start motion) in the static equilibrium of the start torques: the
-/// set accelerating rigidly (`z''` zero on every deflection), every loaded mesh on the flank
-/// its force presses, `F = k(phase0) (delta - e - e_n - b sgn F)`, the load shared as the
-/// stiffnesses and mesh errors decide. Solved as a linear system for the deflections and the
-/// rigid accelerations, with the flank of each mesh taken from the previous solution until no
-/// force changes sign. Refused when a loaded set has no such equilibrium (a mesh would have
-/// to lift off: an unloaded planet has no unique position in its backlash).
+/// set accelerating rigidly (`z''` zero on every deflection), every mesh of a loaded planet on
+/// the flank its force presses, `F = k(phase0) (delta - e - e_n - b sgn F)`, the load shared
+/// as the stiffnesses and mesh errors decide. A planet whose mesh error keeps it off the load
+/// carries nothing: its meshes (all of a planet's meshes carry the same force) sit in their
+/// gaps, sharing the clearance equally. Solved as a linear system for the
+/// deflections and the rigid accelerations, with the flanks and the unloaded planets taken
+/// from the previous solution until they no longer change. Refused when that does not settle
+/// (or no planet can carry the load).
 pub(super) fn start_in_equilibrium(
     sys: &Planetary,
     t0: f64,
@@ -81,19 +82,14 @@ pub(super) fn start_in_equilibrium(
     let mut q = [0.0; NZ];
     set.generalized(&tau, &mut q);
     let mut k = [0.0; SLOTS];
+    // delta at which each mesh's spring is relaxed: x = delta - offset.
     let mut offset = [0.0; SLOTS];
     for s in sys.slots() {
         let kin = kins[s].expect("slot in use");
         k[s] = sys.meshes[s].stiffness.at(kin.phase);
-        // x = delta - e - e_n: the offset of delta where the spring is relaxed.
-        let (d, _) = sys.deflection(s, y);
-        offset[s] = kin.e
-            + (incidence(set, s)
-                .iter()
-                .zip(y.as_slice())
-                .map(|(c, z)| c * z)
-                .sum::<f64>()
-                - d);
+        let c = incidence(set, s);
+        let delta: f64 = c.iter().zip(y.as_slice()).map(|(c, z)| c * z).sum();
+        offset[s] = delta - kin.x;
     }
     let large: Vec<usize> = idx
         .iter()
@@ -101,23 +97,47 @@ pub(super) fn start_in_equilibrium(
         .filter(|&i| i == L0 || i == L1)
         .collect();
     let m = mass(set, &idx);
-    let kk = stiffness(sys, &idx, &k);
+    let row = |i: usize| idx.iter().position(|&r| r == i).expect("active");
     let mut flank = [0.0; SLOTS];
-    for _ in 0..(2 * SLOTS) {
-        // Unknowns: the deflection coordinates (the large ones' positions stay) and the large
-        // accelerations, in the columns of the large coordinates.
-        let mut a = kk.clone();
+    let mut loaded = [true; MAX_PLANETS];
+    for _ in 0..(4 * SLOTS) {
+        let mut kk = k;
+        for s in sys.slots() {
+            if !loaded[s % MAX_PLANETS] {
+                kk[s] = 0.0;
+            }
+        }
+        let mut a = stiffness(sys, &idx, &kk);
         let mut rhs = DVector::from_fn(idx.len(), |r, _| q[idx[r]]);
         for s in sys.slots() {
             let c = incidence(set, s);
             let x0 = offset[s] + sys.meshes[s].b * flank[s];
             for (r, &i) in idx.iter().enumerate() {
-                rhs[r] += k[s] * c[i] * x0;
+                rhs[r] += kk[s] * c[i] * x0;
             }
         }
-        for (col, &l) in large.iter().enumerate() {
-            let lc = idx.iter().position(|&i| i == l).expect("active");
-            let _ = col;
+        // An unloaded planet's own coordinates: its meshes (m of them) share the clearance
+        // equally, x_s = x_p = x_r = (sigma - sum of their offsets)/m, so m delta_s - sigma =
+        // m offset_s - sum (and the same for delta_p).
+        for n in (0..set.n).filter(|&n| !loaded[n]) {
+            let slots: Vec<usize> = sys.slots().filter(|s| s % MAX_PLANETS == n).collect();
+            let meshes = slots.len() as f64;
+            let sum: f64 = slots.iter().map(|&s| offset[s]).sum();
+            let own = [(DS + n, n)]
+                .into_iter()
+                .chain(set.double.then_some((DP + n, PLANETS * MAX_PLANETS + n)));
+            for (coord, s) in own {
+                let r = row(coord);
+                for c in 0..idx.len() {
+                    a[(r, c)] = 0.0;
+                }
+                a[(r, r)] = meshes;
+                a[(r, row(SIGMA))] = -1.0;
+                rhs[r] = meshes * offset[s] - sum;
+            }
+        }
+        for &l in &large {
+            let lc = row(l);
             for r in 0..idx.len() {
                 a[(r, lc)] = m[(r, lc)];
             }
@@ -125,7 +145,7 @@ pub(super) fn start_in_equilibrium(
         let sol = a.lu().solve(&rhs).ok_or_else(|| {
             ModelError::var(
                 "startInEquilibrium",
-                "the set has no static equilibrium under the start torques (singular stiffness)",
+                "the set has no static equilibrium under the start torques (singular stiffness: no planet carries the load)",
             )
         })?;
         let mut zs = [0.0; NZ];
@@ -135,20 +155,56 @@ pub(super) fn start_in_equilibrium(
             }
         }
         let mut changed = false;
-        let mut forces = [0.0; SLOTS];
-        for s in sys.slots() {
-            let c = incidence(set, s);
-            let delta: f64 = c.iter().zip(&zs).map(|(a, b)| a * b).sum();
-            let f = k[s] * (delta - offset[s] - sys.meshes[s].b * flank[s]);
-            forces[s] = f;
-            let want = if sys.meshes[s].b == 0.0 {
-                0.0
-            } else {
-                f.signum() * (f != 0.0) as i32 as f64
-            };
-            if want != flank[s] {
+        let x = |s: usize| {
+            incidence(set, s)
+                .iter()
+                .zip(&zs)
+                .map(|(a, b)| a * b)
+                .sum::<f64>()
+                - offset[s]
+        };
+        // The direction the load presses the sun meshes (from the loaded planets).
+        let press: f64 = (0..set.n)
+            .filter(|&n| loaded[n])
+            .map(|n| k[n] * (x(n) - sys.meshes[n].b * flank[n]))
+            .sum::<f64>()
+            .signum();
+        for n in 0..set.n {
+            let slots: Vec<usize> = sys.slots().filter(|s| s % MAX_PLANETS == n).collect();
+            let f_sun = k[n] * (x(n) - sys.meshes[n].b * flank[n]);
+            if loaded[n] && f_sun * press < 0.0 {
+                // Pulled against the load: the planet lifts off.
+                loaded[n] = false;
                 changed = true;
-                flank[s] = want;
+                continue;
+            }
+            if loaded[n] {
+                for &s in &slots {
+                    let b = sys.meshes[s].b;
+                    let f = k[s] * (x(s) - b * flank[s]);
+                    let want = if b == 0.0 || f == 0.0 {
+                        0.0
+                    } else {
+                        f.signum()
+                    };
+                    if flank[s] != 0.0 && want != flank[s] {
+                        // The force would pull: the planet lifts off.
+                        loaded[n] = false;
+                        changed = true;
+                        break;
+                    }
+                    if want != flank[s] {
+                        flank[s] = want;
+                        changed = true;
+                    }
+                }
+            } else if slots.iter().any(|&s| x(s).abs() > sys.meshes[s].b) {
+                // Its meshes cannot all sit in their gaps: it carries load after all.
+                loaded[n] = true;
+                for &s in &slots {
+                    flank[s] = 0.0;
+                }
+                changed = true;
             }
         }
         if !changed {
@@ -157,15 +213,12 @@ pub(super) fn start_in_equilibrium(
                     y[i] = zs[i];
                 }
             }
-            // The teeth at rest on the flanks: delta' = e' on every mesh is not possible for
-            // all meshes at once; the deflections start at rest relative to the rigid motion.
-            let _ = Contact::Drive;
             return Ok(());
         }
     }
     Err(ModelError::var(
         "startInEquilibrium",
-        "no static equilibrium with every mesh in contact under the start torques (a planet would lift off its mesh: start without startInEquilibrium)",
+        "the static equilibrium under the start torques does not settle (the loaded planets and flanks keep changing): start without startInEquilibrium",
     ))
 }
 

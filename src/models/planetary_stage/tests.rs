@@ -350,3 +350,34 @@ fn transmission_errors_carry_the_mesh_phases_of_the_planets() {
         );
     }
 }
+
+/// A mesh error larger than the static deflection lifts its planet off: in the equilibrium
+/// start it carries nothing (meshes in their gaps), the other two share the load equally, and
+/// the set stays there.
+#[test]
+fn an_equilibrium_start_leaves_an_unloaded_planet_in_its_gaps() {
+    let mut v = defaults();
+    set(&mut v, "startInEquilibrium", 1.0);
+    for p in ["sunMesh.", "ringMesh."] {
+        set(&mut v, &format!("{p}mesh.stiffnessModel"), 1.0);
+        set(&mut v, &format!("{p}te.amplitude[1]"), 0.0);
+    }
+    set(&mut v, "planet.meshError[2]", 2e-5);
+    let u = inputs([100.0, -100.0 * (1.0 + 81.0 / 21.0), 0.0]);
+    let m0 = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+    let share: Vec<f64> = (1..=3)
+        .map(|n| out(&m0, &format!("planet.loadSharing[{n}]"), &u))
+        .collect();
+    assert_eq!(share[1], 0.0, "{share:?}");
+    assert!(
+        (share[0] - 1.5).abs() < 1e-12 && (share[2] - 1.5).abs() < 1e-12,
+        "{share:?}"
+    );
+    assert_eq!(out(&m0, "sunMesh.contact[2]", &u), 0.0);
+    assert_eq!(out(&m0, "ringMesh.contact[2]", &u), 0.0);
+    let d0 = out(&m0, "sunMesh.delta[1]", &u);
+    let m = run(&v, &u, 0.02, 1e-3);
+    let d = out(&m, "sunMesh.delta[1]", &u);
+    assert!((d - d0).abs() < 1e-9 * d0.abs(), "{d} vs {d0}");
+    assert_eq!(out(&m, "sunMesh.impacts[2]", &u), 0.0);
+}
