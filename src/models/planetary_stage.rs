@@ -280,10 +280,21 @@ impl Model for PlanetaryStage {
         };
         sys.resume_from(&self.sys, self.t);
         let mode_ok = |m: &SetMode, t: f64, y: &State| sys.mode_is_valid(m, t, y);
-        let integ = self
+        let atol = self.integ.atol;
+        let mut integ = self
             .integ
             .restored(&fresh.integ, mode_ok)
             .map_err(|e| bad(&e))?;
+        // The deflection tolerances come from the start state, which the fresh model computes
+        // from the inputs of now: keep the run's own where they are plausible (within 1e6 of
+        // the fresh ones), so that a restored run continues bit for bit.
+        if atol
+            .iter()
+            .zip(integ.atol.iter())
+            .all(|(a, f)| a.is_finite() && *a >= 1e-6 * f && *a <= 1e6 * f)
+        {
+            integ.atol = atol;
+        }
         check_restored(&sys.inputs, self.t, integ.t)?;
         if !mode_ok(&self.mode_before, self.t, &integ.state_at(self.t).0) {
             return Err(bad("previous discrete state is not valid"));

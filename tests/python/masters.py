@@ -26,7 +26,7 @@ SCENARIOS = {
     "InductionMotor": ["motor_start", "motor_tlm"],
     "Load": ["load_ramp", "load_fan", "load_tlm"],
     "Drivetrain": ["drivetrain_startup", "drivetrain_tlm"],
-    "PlanetaryStage": ["planetary_rattle", "planetary_tlm"],
+    "PlanetaryStage": ["planetary_rattle", "planetary_tlm", "planetary_loaded"],
 }
 # Outputs compared across masters, per FMU.
 OUTPUTS = {
@@ -260,7 +260,7 @@ ME_SCENARIOS = {
     "InductionMotor": ["motor_start"],
     "Load": ["load_ramp", "load_fan"],
     "Drivetrain": ["drivetrain_massless"],
-    "PlanetaryStage": ["planetary_rattle"],
+    "PlanetaryStage": ["planetary_loaded"],
 }
 
 

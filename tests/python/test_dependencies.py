@@ -139,6 +139,15 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                        "bearings.flexible": True})],
                  "Shaft": [(*TLM, {"coupling": 2, "shaftModel": 2, "d": 10.0, "flange_a.w": 1.0,
                                    "flange_b.phi": 1e-3})],
+                 # A planetary set's tooth numbers, planet type and held member change together
+                 # (a ring of z_s + 2 z_p teeth; one member held): each alone is perturbed in a
+                 # set that admits it, one planet (any angle assembles) with the ring free, and
+                 # one double-planet pair.
+                 "PlanetaryStage": [("single planet, ring free", 0.01, 1e-4,
+                                     {"N": 1, "ringFixed": False, "w_start": 50.0, "sun.tau": 5.0}),
+                                    ("double planet", 0.01, 1e-4,
+                                     {"N": 1, "planetType": 2, "z_s": 30, "z_p": 18, "z_p2": 18, "z_r": 90,
+                                      "w_start": 50.0, "sun.tau": 5.0})],
                  "Drivetrain": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                 ("backlash", 0.01, 1e-4,
                                  {f"stage[{i}].backlash": 1e-4 for i in range(1, 9)}),

@@ -72,7 +72,8 @@ pub mod mv;
 /// `shared` lists mesh rows the model holds outside the block, as `(mv row, value
 /// reference)`: a planetary set's tooth numbers and its one module and pressure angle serve
 /// every mesh of the set. The block then omits those rows ([`without_rows`]) and the rows
-/// after them in the same group move up.
+/// after them in the same group move up. A group C or D row mapped to [`NO_ROW`] is left out
+/// and keeps its start value (the ring mesh of a planetary set has no ISO 6336 option).
 #[derive(Clone, Copy, Debug)]
 pub struct VrMap {
     pub a: u32,
@@ -87,6 +88,9 @@ pub const NO_ROW: u32 = u32::MAX;
 
 /// Group D rows with their start values, for models without them (`VrMap::d = None`).
 static GROUP_D_DEFAULTS: [Variable; mv::D_LEN as usize] = crate::mesh_rows_d!("");
+/// Group C rows with their start values, for a model that leaves one out (`VrMap::shared`
+/// mapping it to [`NO_ROW`]).
+static GROUP_C_DEFAULTS: [Variable; (mv::D_START - mv::AB_LEN) as usize] = crate::mesh_rows_c!("");
 
 /// The group of mesh row `m`: 0 (A), 1 (B), 2 (C) or 3 (D).
 const fn group(m: u32) -> u32 {
@@ -177,13 +181,18 @@ impl MeshParams<'_> {
     pub fn vr(&self, m: u32) -> u32 {
         self.map.vr(m)
     }
-    /// The start value of a group C row the model does not have.
+    /// The row of the start values standing in for mesh row `m`, which the model does not
+    /// have.
+    fn default_row(m: u32) -> &'static Variable {
+        if m >= mv::D_START {
+            &GROUP_D_DEFAULTS[(m - mv::D_START) as usize]
+        } else {
+            &GROUP_C_DEFAULTS[(m - mv::AB_LEN) as usize]
+        }
+    }
+    /// The start value of a group C or D row the model does not have.
     fn default_of(&self, m: u32) -> Option<f64> {
-        (self.vr(m) == NO_ROW).then(|| {
-            GROUP_D_DEFAULTS[(m - mv::D_START) as usize]
-                .start
-                .unwrap_or(0.0)
-        })
+        (self.vr(m) == NO_ROW).then(|| Self::default_row(m).start.unwrap_or(0.0))
     }
     pub fn get(&self, m: u32) -> f64 {
         self.default_of(m)
@@ -191,7 +200,7 @@ impl MeshParams<'_> {
     }
     pub fn name(&self, m: u32) -> &'static str {
         match self.vr(m) {
-            NO_ROW => GROUP_D_DEFAULTS[(m - mv::D_START) as usize].name,
+            NO_ROW => Self::default_row(m).name,
             v => self.table[v as usize].name,
         }
     }

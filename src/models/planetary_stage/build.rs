@@ -324,20 +324,13 @@ fn mesh_laws(
     for k in 0..3 {
         let map = mesh_map(k, set.double);
         let params = |v: &[f64]| -> Result<MeshCoupling, ModelError> {
-            let law = MeshCoupling::from_params(&MeshParams {
+            MeshCoupling::from_params(&MeshParams {
                 values: v,
                 strings,
                 resources,
                 table: &TABLE,
                 map,
-            })?;
-            if k == RING && v[map.vr(mv::FROM_GEOMETRY) as usize] != 0.0 {
-                return Err(ModelError::var(
-                    TABLE[map.vr(mv::FROM_GEOMETRY) as usize].name,
-                    "the ISO 6336 stiffness of this library is for external gears; give the ring mesh's stiffness directly",
-                ));
-            }
-            Ok(law)
+            })
         };
         let base = params(values)?;
         let seed = map.vr(mv::NOISE_SEED) as usize;

@@ -73,9 +73,10 @@ fn table_rows_are_numbered_unique_and_the_mesh_maps_find_their_rows() {
     assert_eq!(name(SUN, false, mv::MODULE), "module");
     assert_eq!(name(RING, false, mv::HELIX_ANGLE), "helixAngle");
     for (k, p) in MESH_PREFIX.iter().enumerate() {
-        for m in (2..mv::D_END)
-            .filter(|m| ![mv::MODULE, mv::PRESSURE_ANGLE, mv::HELIX_ANGLE].contains(m))
-        {
+        for m in (2..mv::D_END).filter(|m| {
+            let shared = [mv::MODULE, mv::PRESSURE_ANGLE, mv::HELIX_ANGLE].contains(m);
+            !(shared || (k == RING && *m == mv::FROM_GEOMETRY))
+        }) {
             let gs = crate::models::gear_stage::GearStage::variables()
                 [crate::models::gear_stage::MESH_MAP.vr(m) as usize]
                 .name;
@@ -83,6 +84,14 @@ fn table_rows_are_numbered_unique_and_the_mesh_maps_find_their_rows() {
         }
     }
     assert_eq!(t[vr::N as usize].name, "N");
+    // The ring mesh has no ISO 6336 option: its row is left out.
+    assert_eq!(
+        mesh_map(RING, false).vr(mv::FROM_GEOMETRY),
+        crate::models::mesh::NO_ROW
+    );
+    assert!(!t
+        .iter()
+        .any(|r| r.name == "ringMesh.mesh.stiffnessFromGeometry"));
     // Transmission error at mesh order by default: j*z_a of each block's pinion.
     let start = |n: &str| t.iter().find(|r| r.name == n).unwrap().start.unwrap();
     assert_eq!(start("sunMesh.te.order[1]"), 21.0);
@@ -380,4 +389,30 @@ fn an_equilibrium_start_leaves_an_unloaded_planet_in_its_gaps() {
     let d = out(&m, "sunMesh.delta[1]", &u);
     assert!((d - d0).abs() < 1e-9 * d0.abs(), "{d} vs {d0}");
     assert_eq!(out(&m, "sunMesh.impacts[2]", &u), 0.0);
+}
+
+/// An FMU state written and read back (postcard, as the FMI layer does) continues the run
+/// bit for bit.
+#[test]
+fn a_serialized_state_continues_the_run_bit_for_bit() {
+    let mut v = defaults();
+    set(&mut v, "w_start", 40.0);
+    set(&mut v, "startInEquilibrium", 1.0);
+    for p in ["sunMesh.", "ringMesh."] {
+        set(&mut v, &format!("{p}te.amplitude[1]"), 0.0);
+    }
+    let u = inputs([2.0, -5.0, 0.0]);
+    let mut a = run(&v, &u, 0.005, 1e-3);
+    let bytes = postcard::to_allocvec(&a).unwrap();
+    let back: PlanetaryStage = postcard::from_bytes(&bytes).unwrap();
+    // The FMI layer's fresh model sees the inputs of now, under which the equilibrium start
+    // and so the deflection tolerances differ: the run keeps its own.
+    let fresh = PlanetaryStage::initialize(&v, &inputs([300.0, -1400.0, 0.0]), 0.0, None).unwrap();
+    assert_ne!(fresh.integ.atol, a.integ.atol);
+    let mut b = back.restored(fresh, &u).unwrap();
+    for i in 5..10 {
+        a.do_step(&u, i as f64 * 1e-3, 1e-3).unwrap();
+        b.do_step(&u, i as f64 * 1e-3, 1e-3).unwrap();
+    }
+    assert_eq!(a.out, b.out);
 }

@@ -73,7 +73,7 @@ pub mod vr {
     /// The three mesh blocks (sun–planet, ring–planet, planet–planet), each
     /// [`super::BLOCK_ROWS`] rows.
     pub const MESH: u32 = W_START + 6;
-    pub const COUNT: u32 = MESH + 3 * super::BLOCK_ROWS;
+    pub const COUNT: u32 = MESH + 2 * super::BLOCK_ROWS + super::RING_BLOCK_ROWS;
 }
 
 /// Mesh rows the set holds once for all its meshes (tooth numbers, module, pressure and
@@ -91,6 +91,17 @@ const C_ROWS: usize = (mv::D_START - mv::AB_LEN) as usize - 3;
 const D_ROWS: usize = mv::D_LEN as usize;
 /// Rows of one mesh block.
 pub const BLOCK_ROWS: u32 = (A_ROWS + B_ROWS + C_ROWS + D_ROWS) as u32;
+/// The ring mesh's block has no `mesh.stiffnessFromGeometry` (the ISO 6336 model of this
+/// library is for external gears).
+pub const RING_BLOCK_ROWS: u32 = BLOCK_ROWS - 1;
+const RING_DROP: [u32; 6] = [
+    mv::Z_A,
+    mv::Z_B,
+    mv::MODULE,
+    mv::PRESSURE_ANGLE,
+    mv::HELIX_ANGLE,
+    mv::FROM_GEOMETRY,
+];
 
 /// Mesh kinds: the sun–planet, ring–planet and planet–planet meshes.
 pub const SUN: usize = 0;
@@ -108,8 +119,23 @@ const fn shared(k: usize) -> &'static [(u32, u32)] {
         (mv::HELIX_ANGLE, vr::HELIX_ANGLE),
     ];
     const S: [(u32, u32); 5] = [(mv::Z_A, vr::Z_S), (mv::Z_B, vr::Z_P), G[0], G[1], G[2]];
-    const R1: [(u32, u32); 5] = [(mv::Z_A, vr::Z_P), (mv::Z_B, vr::Z_R), G[0], G[1], G[2]];
-    const R2: [(u32, u32); 5] = [(mv::Z_A, vr::Z_P2), (mv::Z_B, vr::Z_R), G[0], G[1], G[2]];
+    const NO_ISO: (u32, u32) = (mv::FROM_GEOMETRY, crate::models::mesh::NO_ROW);
+    const R1: [(u32, u32); 6] = [
+        (mv::Z_A, vr::Z_P),
+        (mv::Z_B, vr::Z_R),
+        G[0],
+        G[1],
+        G[2],
+        NO_ISO,
+    ];
+    const R2: [(u32, u32); 6] = [
+        (mv::Z_A, vr::Z_P2),
+        (mv::Z_B, vr::Z_R),
+        G[0],
+        G[1],
+        G[2],
+        NO_ISO,
+    ];
     const PP: [(u32, u32); 5] = [(mv::Z_A, vr::Z_P), (mv::Z_B, vr::Z_P2), G[0], G[1], G[2]];
     match k {
         0 => &S,
@@ -122,12 +148,18 @@ const fn shared(k: usize) -> &'static [(u32, u32)] {
 /// Where the rows of mesh kind `k` sit; `double` selects the ring mesh's planet (planet 2 of
 /// a double-planet pair).
 pub const fn mesh_map(k: usize, double: bool) -> VrMap {
-    let base = vr::MESH + k as u32 * BLOCK_ROWS;
+    // Blocks in the order sun, ring, planet–planet.
+    let base = match k {
+        SUN => vr::MESH,
+        RING => vr::MESH + BLOCK_ROWS,
+        _ => vr::MESH + BLOCK_ROWS + RING_BLOCK_ROWS,
+    };
     // z_a, z_b are shared: VrMap::vr subtracts them from the rows after them.
     let a = base;
     let b = base + A_ROWS as u32;
     let c = b + B_ROWS as u32;
-    let d = c + C_ROWS as u32;
+    let c_rows = if k == RING { C_ROWS - 1 } else { C_ROWS };
+    let d = c + c_rows as u32;
     VrMap {
         a,
         b,
@@ -150,6 +182,15 @@ macro_rules! mesh_block {
             without_rows(crate::mesh_rows_c!($p), mv::AB_LEN, &SHARED_ROWS);
         const D: [Variable; D_ROWS] = crate::mesh_rows_d!($p);
         table::join::<{ BLOCK_ROWS as usize }>(&[&A, &B, &C, &D])
+    }};
+    // The ring mesh's block: also without the ISO 6336 option.
+    (ring $p:literal) => {{
+        const A: [Variable; A_ROWS] = without_rows(crate::mesh_rows_a!($p), 0, &RING_DROP);
+        const B: [Variable; B_ROWS] = crate::mesh_rows_b!($p);
+        const C: [Variable; C_ROWS - 1] =
+            without_rows(crate::mesh_rows_c!($p), mv::AB_LEN, &RING_DROP);
+        const D: [Variable; D_ROWS] = crate::mesh_rows_d!($p);
+        table::join::<{ RING_BLOCK_ROWS as usize }>(&[&A, &B, &C, &D])
     }};
 }
 
@@ -472,7 +513,7 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
         &ERRORS,
         &SOLVER,
         &mesh_block!("sunMesh."),
-        &mesh_block!("ringMesh."),
+        &mesh_block!(ring "ringMesh."),
         &mesh_block!("planetMesh."),
     ]);
     // The transmission error at mesh order by default: order j*z_a per revolution of the
