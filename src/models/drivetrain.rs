@@ -69,6 +69,7 @@ type State = SVector<f64, N>;
 const PSI: usize = 2 * MAX_BODIES;
 
 mod build;
+mod equilibrium;
 mod exchange;
 mod me_dependencies;
 mod modes;
@@ -124,11 +125,25 @@ impl Model for Drivetrain {
         t0: f64,
         _tolerance: Option<f64>,
     ) -> Result<Self, ModelError> {
-        let (sys, Settings { w0, rtol, max_step }) =
-            train_from_params(values, strings, resources, inputs, t0)?;
+        let (
+            mut sys,
+            Settings {
+                w0,
+                rtol,
+                max_step,
+                start_eq,
+            },
+        ) = train_from_params(values, strings, resources, inputs, t0)?;
         let mut y = State::zeros();
         y[1] = w0;
-        // Relative coordinates start at 0 with 0 rates (the kinematic start speeds).
+        // Relative coordinates start at 0 with 0 rates (the kinematic start speeds), or in the
+        // quasi-static state.
+        let mut static_report = String::new();
+        if start_eq {
+            let s = sys.static_start(t0, w0)?;
+            y = s.y;
+            static_report = equilibrium::report(&s);
+        }
         let (ts, var) = sys.time_scale(t0, &y);
         if ts < super::mesh::MIN_TIME_SCALE {
             return Err(ModelError::var(
@@ -143,7 +158,8 @@ impl Model for Drivetrain {
             it.method = Method::Dopri5;
             it
         };
-        let (freqs, modal_report) = natural_frequencies(&sys)?;
+        let (freqs, mut modal_report) = natural_frequencies(&sys)?;
+        modal_report.push_str(&static_report);
         let mut dt = Drivetrain {
             sys,
             integ,
@@ -277,6 +293,12 @@ impl Model for Drivetrain {
         me_dependencies::initial_dependencies(i)
     }
 
+    /// The conservative default with the flange torques for the outputs that the static start
+    /// makes read them ([`me_dependencies::output_initial_dependencies`]).
+    fn initial_dependencies(v: u32) -> Vec<u32> {
+        me_dependencies::output_initial_dependencies(v)
+    }
+
     fn exchange(&self) -> Option<&dyn crate::models::exchange::Exchange> {
         Some(self)
     }
@@ -341,5 +363,7 @@ impl Model for Drivetrain {
     }
 }
 
+#[cfg(test)]
+mod equilibrium_tests;
 #[cfg(test)]
 mod tests;

@@ -8,6 +8,8 @@ pub(super) struct Settings {
     pub w0: f64,
     pub rtol: f64,
     pub max_step: f64,
+    /// `startInEquilibrium`.
+    pub start_eq: bool,
 }
 
 /// The drive of the parameters (`values`, `strings`) at `t0`, validating each and naming the
@@ -114,7 +116,16 @@ pub(super) fn train_from_params(
         ports,
         inputs: held,
     };
-    Ok((sys, Settings { w0, rtol, max_step }))
+    let start_eq = params::param(values, vr::START_EQ) != 0.0;
+    Ok((
+        sys,
+        Settings {
+            w0,
+            rtol,
+            max_step,
+            start_eq,
+        },
+    ))
 }
 
 /// Degrees of freedom and connections in chain order, with the bodies' start speeds.

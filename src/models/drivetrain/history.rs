@@ -11,7 +11,8 @@
 //! cb(t_{j-n})`, a grid value, so the recursion itself is exact. The delayed values the
 //! right-hand side reads between grid points are cubic Lagrange interpolants (error
 //! `O(dt^4)`, the order of the solver's dense output). Before `t0` the line is at rest
-//! relative to the start state (no torque, uniform speed): `ca = Z w_a0`, `cb = Z w_b0`.
+//! relative to the start state (no torque, uniform speed): `ca = Z w_a0`, `cb = Z w_b0`; or,
+//! for the static start ([`WaveHistory::preload`]), twisted and accelerating uniformly.
 //! The ring buffer keeps `2n + 8` grid values, enough for one step of up to `T_d` and a
 //! rollback inside it.
 use serde::{Deserialize, Serialize};
@@ -26,8 +27,11 @@ pub struct WaveHistory {
     pub n: usize,
     pub dt: f64,
     pub t0: f64,
-    /// Values before `t0`.
+    /// Values before `t0`: `init + slope (t - t0)`.
     init: [f64; 2],
+    /// \[N.m/s\]; 0 but for a preloaded line under uniform acceleration.
+    #[serde(default)]
+    slope: [f64; 2],
     /// Index of the newest grid value recorded (0: none after `t0`).
     pub last: i64,
     /// `ca`, `cb` of grid point `j` at slot `j mod cap`.
@@ -47,9 +51,32 @@ impl WaveHistory {
             dt: td / n as f64,
             t0,
             init: [z * w_a, z * w_b],
+            slope: [0.0; 2],
             last: 0,
             ca: vec![0.0; cap],
             cb: vec![0.0; cap],
+        }
+    }
+
+    /// The line before `t0` in the quasi-static state of the static start: both ends at speed
+    /// `w` at `t0` and accelerating at `alpha` \[rad/s2\] with the shaft, internal torques
+    /// `t_a` at end a and `t_b = t_a + J_s alpha` at end b (`J_s = Z T_d = rho I_p l`, the
+    /// shaft's own inertia, takes the difference). That is d'Alembert's exact solution `w(x,
+    /// t) = w + alpha (t - t0)`, `T(x) = t_a + (t_b - t_a) x/l`, whose waves are `ca(t) = Z w -
+    /// t_a + Z alpha (t - t0)` leaving end a and `cb(t) = Z w + t_b + Z alpha (t - t0)` leaving
+    /// end b; the end torques then read `T(0) = t_a`, `T(L) = t_b` at `t0`.
+    pub fn preload(&mut self, w: f64, t_a: f64, t_b: f64, alpha: f64) {
+        self.init = [self.z * w - t_a, self.z * w + t_b];
+        self.slope = [self.z * alpha; 2];
+    }
+
+    /// Wave `w` before `t0` at `s`.
+    #[inline]
+    fn before(&self, w: usize, s: f64) -> f64 {
+        if self.slope[w] == 0.0 {
+            self.init[w]
+        } else {
+            self.init[w] + self.slope[w] * (s - self.t0)
         }
     }
 
@@ -60,7 +87,7 @@ impl WaveHistory {
     /// Grid value `j` of wave `w` (0: `ca`, 1: `cb`).
     fn at(&self, w: usize, j: i64) -> f64 {
         if j <= 0 {
-            return self.init[w];
+            return self.before(w, self.time(j));
         }
         let slot = j.rem_euclid(self.cap()) as usize;
         if w == 0 {
@@ -76,7 +103,7 @@ impl WaveHistory {
         let u = (s - self.t0) / self.dt;
         let j = u.floor();
         if j <= -2.0 {
-            return self.init[w];
+            return self.before(w, s);
         }
         let mut j0 = j as i64 - 1;
         if j0 + 3 > self.last {
@@ -149,7 +176,11 @@ impl WaveHistory {
             && self.ca.len() == fresh.ca.len()
             && self.cb.len() == fresh.cb.len()
             && self.last >= 0
-            && self.init.iter().all(|v| v.is_finite())
+            && self
+                .init
+                .iter()
+                .chain(self.slope.iter())
+                .all(|v| v.is_finite())
             && self.ca.iter().chain(self.cb.iter()).all(|v| v.is_finite())
     }
 }

@@ -71,6 +71,24 @@ pub(super) fn derivative_dependencies(i: usize) -> (Vec<usize>, Vec<u32>) {
     }
 }
 
+/// What the static start reads ([`super::equilibrium`]): `startInEquilibrium`, the start
+/// speed, the stage count, the torque inputs, the motor's and the load's inertia, the load
+/// law, every stage (inertias, radii, mesh: stiffness at the start phase, backlash, TE) and
+/// every shaft (stiffness, wave impedance and travel time). The air-gap torque of the start
+/// fluxes (0) reads nothing, nor the TLM inputs (no Model Exchange form).
+fn static_chain() -> Vec<u32> {
+    use vr::*;
+    let mut d = vec![START_EQ, W_START, N_STAGES, MOTOR_TAU, LOAD_TAU, MOTOR + 8];
+    d.extend(rows(LOAD, 6));
+    for s in 1..=MAX_STAGES {
+        d.extend(rows(stage_base(s), STAGE_ROWS));
+    }
+    for j in 1..=MAX_SHAFTS {
+        d.extend(rows(shaft_base(j), SHAFT_ROWS));
+    }
+    d
+}
+
 /// The parameter rows `first..first + len`.
 fn rows(first: u32, len: u32) -> impl Iterator<Item = u32> {
     (first..first + len)
@@ -93,12 +111,18 @@ fn rows(first: u32, len: u32) -> impl Iterator<Item = u32> {
 ///   load and `w_start`; for `k = 0` `motor.tau` and `motor.J`;
 /// * and each of these every shaft's `shaftModel` (which shafts are rigid decides what
 ///   connection `k` is; a wave shaft has no Model Exchange form) and both couplings.
+///
+/// With `startInEquilibrium` ([`super::equilibrium`]) every relative coordinate and its rate
+/// (`delta' = e'` of a mesh), and so every `q'` and acceleration, read the whole static chain
+/// ([`static_chain`]); `w_0 = w_start` and the fluxes are as without it.
 pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
     use vr::*;
     let motor = [MOTOR_TAU, MOTOR + 8];
     let mut d: Vec<u32> = match i {
-        // The states: only w_0 = w_start is not 0.
+        // The states: only w_0 = w_start is not 0 (and the static chain's coordinates).
+        0 => return vec![],
         1 => vec![W_START],
+        _ if i < PSI => static_chain(),
         _ if i < N => return vec![],
         // phi_0' = w_0.
         _ if i == N => vec![W_START],
@@ -106,12 +130,13 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
             .concat()
             .into_iter()
             .chain(rows(stage_base(1), STAGE_ROWS))
+            .chain(static_chain())
             .collect(),
         // psi_qs' = v_qs = sqrt(2/3) V_rated voltageScale (motorModel 1); the other flux rates 0.
         _ if i == N + PSI => vec![VOLTAGE, MOTOR_MODEL, MOTOR + 6],
         _ if i > N + PSI => return vec![],
-        // q[k+1]' = q_dot[k+1] = 0.
-        _ if (i - N).is_multiple_of(2) => return vec![],
+        // q[k+1]' = q_dot[k+1] = 0 (e' of a mesh in the static start).
+        _ if (i - N).is_multiple_of(2) => static_chain(),
         _ => {
             let k = (i - N - 3) / 2;
             let mut d = vec![W_START, N_STAGES, LOAD_TAU];
@@ -127,6 +152,7 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
                     d.extend([b + 2, b + 3]);
                 }
             }
+            d.extend(static_chain());
             d
         }
     };
@@ -135,4 +161,21 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
     d.sort_unstable();
     d.dedup();
     d
+}
+
+/// `<InitialUnknowns>` of the outputs: the conservative default (the step-mode inputs and every
+/// parameter) and, for the outputs that read the relative coordinates of the start state (the
+/// motor's and the load's acceleration, the load angle, every stage's and shaft's outputs),
+/// the flange torques of both ends (`motor.tau`, `load.tau`, or `c` and `Zc` in TLM mode),
+/// which `startInEquilibrium` ([`super::equilibrium`]) makes them read. The speeds do not:
+/// the static start's rates are kinematic (`delta' = e'`).
+pub(super) fn output_initial_dependencies(v: u32) -> Vec<u32> {
+    let reads_static = matches!(v, vr::MOTOR_A | vr::LOAD_PHI | vr::LOAD_A)
+        || (vr::STAGE_OUT..vr::NAT_FREQ).contains(&v);
+    let extra = if reads_static {
+        [MOTOR_TAU_IN, LOAD_TAU_IN].concat()
+    } else {
+        Vec::new()
+    };
+    crate::models::conservative_initial_dependencies(&TABLE, v, &extra)
 }

@@ -46,7 +46,7 @@ fn with_inputs(motor_tau: f64, load_tau: f64) -> Vec<InputSignal> {
 
 /// A drive without motor electrics and load law: `n` stages with the GearStage mesh
 /// defaults, shafts of model `shaft_model`.
-fn bare_drive(n: usize, shaft_model: f64) -> Vec<f64> {
+pub(super) fn bare_drive(n: usize, shaft_model: f64) -> Vec<f64> {
     use crate::models::gear_stage::{vr as gvr, GearStage};
     let gs: Vec<f64> = GearStage::variables()
         .iter()

@@ -60,7 +60,9 @@ pub mod vr {
     pub const LOAD_C_RATE: u32 = PORTS + 7;
     pub const LOAD_ZC: u32 = PORTS + 8;
     pub const LOAD_TAU_LINE: u32 = PORTS + 9;
-    pub const COUNT: u32 = PORTS + 10;
+    /// `startInEquilibrium`, appended so that the value references above stay as they were.
+    pub const START_EQ: u32 = PORTS + 10;
+    pub const COUNT: u32 = PORTS + 11;
 }
 
 /// First row of stage `i` (1-based).
@@ -368,6 +370,14 @@ pub(super) static TABLE: [Variable; vr::COUNT as usize] = {
         &crate::shaft_rows!("shaft[9]."),
         &crate::tlm_port_rows!("motor.", MOTOR_TAU_IN),
         &crate::tlm_port_rows!("load.", LOAD_TAU_IN),
+        // Appended: the static start.
+        &[parameter(
+            "startInEquilibrium",
+            Boolean,
+            0.0,
+            "",
+            "start in the quasi-static state under the start torques (motor, load law and both flanges at t0): every shaft twisted and every mesh deflected on its loaded flank (x = F/k(phase0) + b sign F, teeth following the TE), the drive accelerating as one rigid body if the torques do not balance; false: the w_start state",
+        )],
     ]);
     t = set_choices(t, vr::LOAD, LOAD_LAWS);
     let mut j = 1;
