@@ -143,7 +143,14 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                 ("backlash", 0.01, 1e-4,
                                  {f"stage[{i}].backlash": 1e-4 for i in range(1, 9)}),
                                 (*TLM, {"motor.coupling": 2, "load.coupling": 2, "motor.Zc": 2.0,
-                                        "load.Zc": 3.0, "w_start": 150.0})]}
+                                        "load.Zc": 3.0, "w_start": 150.0}),
+                                # The static start reads the flange torques (and the waves and
+                                # impedances in TLM mode) into the start state.
+                                ("equilibrium", 0.01, 1e-4, {"startInEquilibrium": True, "motor.tau": 500.0,
+                                                             "load.tau": -2e4, "w_start": 150.0}),
+                                ("tlm, equilibrium", 0.01, 1e-4,
+                                 {"motor.coupling": 2, "load.coupling": 2, "motor.Zc": 2.0, "load.Zc": 3.0,
+                                  "w_start": 150.0, "startInEquilibrium": True})]}
 
 
 def configs(name):

@@ -30,7 +30,6 @@ pub struct WaveHistory {
     /// Values before `t0`: `init + slope (t - t0)`.
     init: [f64; 2],
     /// \[N.m/s\]; 0 but for a preloaded line under uniform acceleration.
-    #[serde(default)]
     slope: [f64; 2],
     /// Index of the newest grid value recorded (0: none after `t0`).
     pub last: i64,
