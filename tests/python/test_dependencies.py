@@ -145,12 +145,19 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                 (*TLM, {"motor.coupling": 2, "load.coupling": 2, "motor.Zc": 2.0,
                                         "load.Zc": 3.0, "w_start": 150.0}),
                                 # The static start reads the flange torques (and the waves and
-                                # impedances in TLM mode) into the start state.
-                                ("equilibrium", 0.01, 1e-4, {"startInEquilibrium": True, "motor.tau": 500.0,
-                                                             "load.tau": -2e4, "w_start": 150.0}),
+                                # impedances in TLM mode) into the start state of every stage and
+                                # shaft (8 stages: all of them used; stages 5 to 8 have a
+                                # transmission error, whose start rate moves the load speed and
+                                # the fan law on it); the load-side values are large enough for
+                                # their perturbation to reach the motor through the ratios.
+                                ("equilibrium", 0.01, 1e-4, {"n": 8, "startInEquilibrium": True,
+                                                             "motor.tau": 500.0, "load.tau": -2e4,
+                                                             "load.law": 3, "load.c_fan": 1e6,
+                                                             "w_start": 150.0}),
                                 ("tlm, equilibrium", 0.01, 1e-4,
-                                 {"motor.coupling": 2, "load.coupling": 2, "motor.Zc": 2.0, "load.Zc": 3.0,
-                                  "w_start": 150.0, "startInEquilibrium": True})]}
+                                 {"n": 8, "motor.coupling": 2, "load.coupling": 2, "motor.c": 1e3,
+                                  "motor.Zc": 2.0, "load.c": -2e4, "load.Zc": 1e5, "load.law": 3,
+                                  "load.c_fan": 1e6, "w_start": 150.0, "startInEquilibrium": True})]}
 
 
 def configs(name):

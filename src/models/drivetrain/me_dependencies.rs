@@ -164,14 +164,19 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
 }
 
 /// `<InitialUnknowns>` of the outputs: the conservative default (the step-mode inputs and every
-/// parameter) and, for the outputs that read the relative coordinates of the start state (the
-/// motor's and the load's acceleration, the load angle, every stage's and shaft's outputs),
-/// the flange torques of both ends (`motor.tau`, `load.tau`, or `c` and `Zc` in TLM mode),
-/// which `startInEquilibrium` ([`super::equilibrium`]) makes them read. The speeds do not:
-/// the static start's rates are kinematic (`delta' = e'`).
+/// parameter) and, for the outputs that read the relative coordinates of the start state, the
+/// flange torques of both ends (`motor.tau`, `load.tau`, or `c` and `Zc` in TLM mode), which
+/// `startInEquilibrium` ([`super::equilibrium`]) makes them read: the motor's and the load's
+/// acceleration, the load angle, every stage's and shaft's outputs, and the load speed with
+/// what reads it (the load law, the load flange's `c - Zc w`): a mesh's start rate `delta' =
+/// e'(theta) theta'` follows the transmission error at its pinion's angle, which the twists
+/// and deflections to its left move. The motor's speed and angle are the start values.
 pub(super) fn output_initial_dependencies(v: u32) -> Vec<u32> {
-    let reads_static = matches!(v, vr::MOTOR_A | vr::LOAD_PHI | vr::LOAD_A)
-        || (vr::STAGE_OUT..vr::NAT_FREQ).contains(&v);
+    use vr::*;
+    let reads_static = matches!(
+        v,
+        MOTOR_A | LOAD_PHI | LOAD_W | LOAD_A | LOAD_TAU_LAW | LOAD_TAU_LINE
+    ) || (STAGE_OUT..NAT_FREQ).contains(&v);
     let extra = if reads_static {
         [MOTOR_TAU_IN, LOAD_TAU_IN].concat()
     } else {
