@@ -157,7 +157,11 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                 ("tlm, equilibrium", 0.01, 1e-4,
                                  {"n": 8, "motor.coupling": 2, "load.coupling": 2, "motor.c": 1e3,
                                   "motor.Zc": 2.0, "load.c": -2e4, "load.Zc": 1e5, "load.law": 3,
-                                  "load.c_fan": 1e6, "w_start": 150.0, "startInEquilibrium": True})]}
+                                  "load.c_fan": 1e6, "w_start": 150.0, "startInEquilibrium": True}),
+                                # the load flange's c - Zc w reads motor.tau through the load speed
+                                ("load tlm, equilibrium", 0.01, 1e-4,
+                                 {"n": 8, "motor.tau": 500.0, "load.coupling": 2, "load.c": -2e4,
+                                  "load.Zc": 1e5, "w_start": 150.0, "startInEquilibrium": True})]}
 
 
 def configs(name):
