@@ -260,7 +260,7 @@ ME_SCENARIOS = {
     "InductionMotor": ["motor_start"],
     "Load": ["load_ramp", "load_fan"],
     "Drivetrain": ["drivetrain_massless"],
-    "PlanetaryStage": ["planetary_loaded"],
+    "PlanetaryStage": ["planetary_rattle", "planetary_loaded"],
 }
 
 

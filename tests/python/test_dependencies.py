@@ -144,7 +144,7 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                  # set that admits it, one planet (any angle assembles) with the ring free, and
                  # one double-planet pair.
                  "PlanetaryStage": [("single planet, ring free", 0.01, 1e-4,
-                                     {"N": 1, "ringFixed": False, "w_start": 50.0, "sun.tau": 5.0}),
+                                     {"N": 1, "ringFixed": False, "sun.tau": 5.0}),
                                     ("double planet", 0.01, 1e-4,
                                      {"N": 1, "planetType": 2, "z_s": 30, "z_p": 18, "z_p2": 18, "z_r": 90,
                                       "w_start": 50.0, "sun.tau": 5.0})],

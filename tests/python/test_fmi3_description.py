@@ -17,7 +17,7 @@ from lxml import etree
 
 SCHEMA_DIR = pathlib.Path(fmpy.__file__).parent / "schema" / "fmi3"
 DESC_DIR = ROOT / "modelDescription" / "fmi3"
-MODELS = ["GearStage", "Shaft", "InductionMotor", "Load", "Drivetrain"]
+MODELS = ["GearStage", "Shaft", "InductionMotor", "Load", "Drivetrain", "PlanetaryStage"]
 
 
 @pytest.fixture(scope="module")

@@ -106,13 +106,15 @@ def test_lifecycle_with_the_issue8_mesh_options_is_memcheck_clean(master, scenar
     assert "lifecycle: 0 failures" in r.stdout
 
 
-def test_lifecycle_of_a_rattling_planetary_set_is_memcheck_clean(master, tmp_path):
+def test_lifecycle_of_a_loaded_planetary_set_is_memcheck_clean(master, tmp_path):
     """PlanetaryStage's lifecycle (every API function, FMU state round trips) with the
-    rattle of the matrix scenario planetary_rattle: Integer and Boolean set parameters,
-    rectangular stiffness, TE on two mesh kinds, a planet mesh error, equilibrium start."""
+    loaded set of the matrix scenario planetary_loaded: Integer and Boolean set parameters,
+    TE on two mesh kinds, a planet mesh error, equilibrium start (the FMU state is read back
+    under input derivatives the master set: the fresh model the restore checks against starts
+    in equilibrium under those inputs)."""
     fmu = ROOT / "dist" / "PlanetaryStage.fmu"
     lib, guid = unpacked(fmu, tmp_path)
-    extra = scenario_args(fmu, "planetary_rattle")
+    extra = scenario_args(fmu, "planetary_loaded")
     assert len(extra) >= 2 * 10, "the scenario sets its parameters"
     r = subprocess.run(
         ["valgrind", "--tool=memcheck", "--error-exitcode=99", "--leak-check=full",

@@ -132,7 +132,9 @@ def run_under_valgrind(master, fmu, mode, extra=()):
 
 
 def test_there_are_fmi3_fmus():
-    assert len(FMUS) == 5, FMUS
+    # One FMI 3.0 FMU per model, that is per FMI 2.0 modelDescription.
+    models = sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml"))
+    assert [p.stem for p in FMUS] == models, FMUS
 
 
 @pytest.mark.parametrize("fmu", FMUS, ids=lambda p: p.stem)

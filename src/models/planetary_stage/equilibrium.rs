@@ -98,9 +98,7 @@ pub(super) fn start_in_equilibrium(
         .collect();
     let m = mass(set, &idx);
     let row = |i: usize| idx.iter().position(|&r| r == i).expect("active");
-    let mut flank = [0.0; SLOTS];
-    let mut loaded = [true; MAX_PLANETS];
-    for _ in 0..(4 * SLOTS) {
+    let solve = |loaded: &[bool; MAX_PLANETS], flank: f64| -> Result<[f64; NZ], ModelError> {
         let mut kk = k;
         for s in sys.slots() {
             if !loaded[s % MAX_PLANETS] {
@@ -111,7 +109,7 @@ pub(super) fn start_in_equilibrium(
         let mut rhs = DVector::from_fn(idx.len(), |r, _| q[idx[r]]);
         for s in sys.slots() {
             let c = incidence(set, s);
-            let x0 = offset[s] + sys.meshes[s].b * flank[s];
+            let x0 = offset[s] + sys.meshes[s].b * flank;
             for (r, &i) in idx.iter().enumerate() {
                 rhs[r] += kk[s] * c[i] * x0;
             }
@@ -145,7 +143,7 @@ pub(super) fn start_in_equilibrium(
         let sol = a.lu().solve(&rhs).ok_or_else(|| {
             ModelError::var(
                 "startInEquilibrium",
-                "the set has no static equilibrium under the start torques (singular stiffness: no planet carries the load)",
+                "the set has no static equilibrium under the start torques (singular stiffness)",
             )
         })?;
         let mut zs = [0.0; NZ];
@@ -154,66 +152,53 @@ pub(super) fn start_in_equilibrium(
                 zs[i] = sol[r];
             }
         }
-        let mut changed = false;
-        let x = |s: usize| {
-            incidence(set, s)
-                .iter()
-                .zip(&zs)
-                .map(|(a, b)| a * b)
-                .sum::<f64>()
-                - offset[s]
-        };
-        // The direction the load presses the sun meshes (from the loaded planets).
-        let press: f64 = (0..set.n)
-            .filter(|&n| loaded[n])
-            .map(|n| k[n] * (x(n) - sys.meshes[n].b * flank[n]))
+        Ok(zs)
+    };
+    let x = |zs: &[f64; NZ], s: usize| {
+        incidence(set, s)
+            .iter()
+            .zip(zs)
+            .map(|(a, b)| a * b)
             .sum::<f64>()
-            .signum();
-        for n in 0..set.n {
-            let slots: Vec<usize> = sys.slots().filter(|s| s % MAX_PLANETS == n).collect();
-            let f_sun = k[n] * (x(n) - sys.meshes[n].b * flank[n]);
-            if loaded[n] && f_sun * press < 0.0 {
-                // Pulled against the load: the planet lifts off.
-                loaded[n] = false;
-                changed = true;
-                continue;
-            }
+            - offset[s]
+    };
+    // The direction the load presses the meshes, from the set without backlash.
+    let mut loaded = [false; MAX_PLANETS];
+    loaded[..set.n].fill(true);
+    let z0 = solve(&loaded, 0.0)?;
+    let press = (0..set.n).map(|n| k[n] * x(&z0, n)).sum::<f64>().signum();
+    if press == 0.0 {
+        return Ok(());
+    }
+    // Which planets carry load is a linear complementarity problem (a planet carries a force
+    // pressing its flanks, or none with its meshes in their gaps): Murty's least-index
+    // pivoting (Murty 1974) flips the first planet that violates it until none does.
+    for _ in 0..(1 << (set.n + 2)) {
+        let zs = solve(&loaded, press)?;
+        let violates = |n: usize| {
+            let slots = sys.slots().filter(move |s| s % MAX_PLANETS == n);
             if loaded[n] {
-                for &s in &slots {
-                    let b = sys.meshes[s].b;
-                    let f = k[s] * (x(s) - b * flank[s]);
-                    let want = if b == 0.0 || f == 0.0 {
-                        0.0
-                    } else {
-                        f.signum()
-                    };
-                    if flank[s] != 0.0 && want != flank[s] {
-                        // The force would pull: the planet lifts off.
-                        loaded[n] = false;
-                        changed = true;
-                        break;
-                    }
-                    if want != flank[s] {
-                        flank[s] = want;
-                        changed = true;
-                    }
-                }
-            } else if slots.iter().any(|&s| x(s).abs() > sys.meshes[s].b) {
-                // Its meshes cannot all sit in their gaps: it carries load after all.
-                loaded[n] = true;
-                for &s in &slots {
-                    flank[s] = 0.0;
-                }
-                changed = true;
+                let b = sys.meshes[n].b;
+                k[n] * (x(&zs, n) - b * press) * press < 0.0
+            } else {
+                slots
+                    .into_iter()
+                    .any(|s| x(&zs, s) * press > sys.meshes[s].b)
             }
-        }
-        if !changed {
-            for i in 0..NZ {
-                if !large.contains(&i) && set.active[i] {
-                    y[i] = zs[i];
+        };
+        match (0..set.n).find(|&n| violates(n)) {
+            Some(n) => loaded[n] = !loaded[n],
+            None => {
+                if !loaded[..set.n].iter().any(|l| *l) {
+                    break;
                 }
+                for i in 0..NZ {
+                    if !large.contains(&i) && set.active[i] {
+                        y[i] = zs[i];
+                    }
+                }
+                return Ok(());
             }
-            return Ok(());
         }
     }
     Err(ModelError::var(

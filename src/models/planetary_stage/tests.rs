@@ -416,3 +416,36 @@ fn a_serialized_state_continues_the_run_bit_for_bit() {
     }
     assert_eq!(a.out, b.out);
 }
+
+/// Balanced loads against large transmission errors (different on each planet by the
+/// phasing) and a mesh error: the equilibrium start settles on the planets that can carry
+/// the load (Murty's least-index pivoting).
+#[test]
+fn an_equilibrium_start_settles_under_light_load_and_large_errors() {
+    let mut v = defaults();
+    for (n, x) in [
+        ("w_start", 100.0),
+        ("startInEquilibrium", 1.0),
+        ("sunMesh.mesh.stiffnessModel", 3.0),
+        ("sunMesh.te.amplitude[1]", 5e-5),
+        ("ringMesh.te.amplitude[1]", 5e-5),
+        ("planet.meshError[2]", 5e-6),
+    ] {
+        set(&mut v, n, x);
+    }
+    for tau in [
+        [2.0, -9.714285714285714, 0.0],
+        [200.0, -971.4285714285714, 0.0],
+    ] {
+        let u = inputs(tau);
+        let m = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+        let share: Vec<f64> = (1..=3)
+            .map(|n| out(&m, &format!("planet.loadSharing[{n}]"), &u))
+            .collect();
+        assert!(
+            (share.iter().sum::<f64>() - 3.0).abs() < 1e-9,
+            "{tau:?}: {share:?}"
+        );
+        assert!(share.iter().all(|s| *s >= 0.0), "{tau:?}: {share:?}");
+    }
+}
