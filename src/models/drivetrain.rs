@@ -67,6 +67,17 @@ const N: usize = 2 * MAX_BODIES + 4;
 type State = SVector<f64, N>;
 /// First motor flux state.
 const PSI: usize = 2 * MAX_BODIES;
+/// Most planets in all the planetary stages of a drive.
+pub const MAX_DT_PLANETS: usize = 8;
+/// Most meshes: one per stage, and the other meshes of the planetary stages' planets.
+const MAX_MESHES: usize = MAX_STAGES + 2 * MAX_DT_PLANETS;
+/// State size of a drive with planetary stages: the chain's `N`, then each planet's
+/// `delta_sn` and its rate (a drive without keeps the `N` states, and the solver's error
+/// norm over them, of before).
+const NW: usize = N + 2 * MAX_DT_PLANETS;
+/// First planet state.
+const PL_STATE: usize = N;
+type Wide = SVector<f64, NW>;
 
 mod build;
 mod equilibrium;
@@ -74,22 +85,91 @@ mod exchange;
 mod me_dependencies;
 mod modes;
 mod outputs;
+mod planetary;
 mod seed000;
 mod system;
 mod variables;
+use crate::models::planetary_stage::MAX_PLANETS;
 use build::{tolerances, train_from_params, Settings};
 use modes::natural_frequencies;
+use planetary::PlanetStage;
 use system::*;
 pub use variables::*;
 
 /// Output block of the communication point.
 const N_OUT: usize = (vr::NAT_FREQ - vr::MOTOR_PHI) as usize;
+/// The planetary stages' output block, cached after the first.
+const N_PL_OUT: usize = (vr::COUNT - vr::PL_OUT) as usize;
+
+/// The solver: on the chain's `N` states, or on `NW` with planetary stages.
+// Not boxed: one per model, and the hot loops reach the integrator without an indirection.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub(super) enum Integ {
+    Chain(Integrator<N, TrainMode>),
+    Wide(Integrator<NW, TrainMode>),
+}
+
+/// `$body` with `$it` the integrator, whichever its size.
+macro_rules! with_integ {
+    ($e:expr, $it:ident => $body:expr) => {
+        match $e {
+            Integ::Chain($it) => $body,
+            Integ::Wide($it) => $body,
+        }
+    };
+}
+pub(super) use with_integ;
+
+impl Integ {
+    /// State (padded to `NW`) and mode at `t`.
+    pub(super) fn state_at(&self, t: f64) -> (Wide, TrainMode) {
+        with_integ!(self, it => {
+            let (y, m) = it.state_at(t);
+            let mut w = Wide::zeros();
+            w.as_mut_slice()[..y.len()].copy_from_slice(y.as_slice());
+            (w, m)
+        })
+    }
+    /// The current state (padded).
+    pub(super) fn y(&self) -> Wide {
+        with_integ!(self, it => {
+            let mut w = Wide::zeros();
+            w.as_mut_slice()[..it.y.len()].copy_from_slice(it.y.as_slice());
+            w
+        })
+    }
+    pub(super) fn mode(&self) -> TrainMode {
+        with_integ!(self, it => it.mode)
+    }
+    pub(super) fn stats(&self) -> crate::integrator::Stats {
+        with_integ!(self, it => it.stats)
+    }
+    pub(super) fn max_step(&self) -> f64 {
+        with_integ!(self, it => it.max_step)
+    }
+    /// The chain's integrator (tests of drives without planetary stages).
+    #[cfg(test)]
+    pub(super) fn chain(&self) -> &Integrator<N, TrainMode> {
+        match self {
+            Integ::Chain(it) => it,
+            Integ::Wide(_) => panic!("a drive with planetary stages"),
+        }
+    }
+    #[cfg(test)]
+    pub(super) fn chain_mut(&mut self) -> &mut Integrator<N, TrainMode> {
+        match self {
+            Integ::Chain(it) => it,
+            Integ::Wide(_) => panic!("a drive with planetary stages"),
+        }
+    }
+}
 
 /// The Drivetrain FMU model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Drivetrain {
     sys: Train,
-    integ: Integrator<N, TrainMode>,
+    integ: Integ,
     t: f64,
     out: Vec<f64>,
     freqs: [f64; N_FREQ],
@@ -134,7 +214,7 @@ impl Model for Drivetrain {
                 start_eq,
             },
         ) = train_from_params(values, strings, resources, inputs, t0)?;
-        let mut y = State::zeros();
+        let mut y = Wide::zeros();
         y[1] = w0;
         // Relative coordinates start at 0 with 0 rates (the kinematic start speeds), or in the
         // quasi-static state.
@@ -152,11 +232,17 @@ impl Model for Drivetrain {
             ));
         }
         let mode = sys.consistent_mode(None, t0, &y);
-        let (rel, nominal) = tolerances(&sys, rtol, w0);
-        let integ = {
+        let integ = if sys.planetary.is_empty() {
+            let (rel, nominal) = tolerances::<N>(&sys, rtol, w0);
+            let y = State::from_column_slice(&y.as_slice()[..N]);
             let mut it = Integrator::new(&sys, t0, y, mode, rel, nominal * rtol, max_step);
             it.method = Method::Dopri5;
-            it
+            Integ::Chain(it)
+        } else {
+            let (rel, nominal) = tolerances::<NW>(&sys, rtol, w0);
+            let mut it = Integrator::new(&sys, t0, y, mode, rel, nominal * rtol, max_step);
+            it.method = Method::Dopri5;
+            Integ::Wide(it)
         };
         let (freqs, mut modal_report) = natural_frequencies(&sys)?;
         modal_report.push_str(&static_report);
@@ -176,12 +262,15 @@ impl Model for Drivetrain {
     fn do_step(&mut self, inputs: &[InputSignal], t: f64, h: f64) -> Result<StepEnd, ModelError> {
         check_inputs(inputs, t)?;
         self.mode_before = self.integ.state_at(self.t).1;
-        let t_fast = self.sys.time_scale(self.t, &self.integ.y).0;
+        let t_fast = self.sys.time_scale(self.t, &self.integ.y()).0;
+        let blocks = self.sys.blocks.clone();
         for (i, m) in self.sys.meshes.iter_mut().enumerate() {
-            m.prepare_step(self.t, t + h, &|r| mesh_name(i, r))?;
+            m.prepare_step(self.t, t + h, &|r| planetary::block_name(&blocks, i, r))?;
         }
-        let (sys, integ) = (&mut self.sys, &mut self.integ);
-        let end = step_integrated(sys, integ, inputs, self.t, t + h, t_fast, "maxStep")?;
+        let (sys, now) = (&mut self.sys, self.t);
+        let end = with_integ!(&mut self.integ, it => {
+            step_integrated(sys, it, inputs, now, t + h, t_fast, "maxStep")?
+        });
         self.t = end.reached(t + h);
         let mut out = std::mem::take(&mut self.out);
         self.fill_outputs(inputs, &mut out);
@@ -219,20 +308,31 @@ impl Model for Drivetrain {
             ..fresh.sys
         };
         sys.resume_from(&self.sys, self.t);
-        let mode_ok = |m: &TrainMode, t: f64, y: &State| sys.mode_is_valid(m, t, y);
-        let integ = self
-            .integ
-            .restored(&fresh.integ, mode_ok)
-            .map_err(|e| bad(&e))?;
-        check_restored(&sys.inputs, self.t, integ.t)?;
+        let integ = match (self.integ, &fresh.integ) {
+            (Integ::Chain(it), Integ::Chain(f)) => Integ::Chain(
+                it.restored(f, |m: &TrainMode, t: f64, y: &State| {
+                    sys.mode_is_valid(m, t, y)
+                })
+                .map_err(|e| bad(&e))?,
+            ),
+            (Integ::Wide(it), Integ::Wide(f)) => Integ::Wide(
+                it.restored(f, |m: &TrainMode, t: f64, y: &Wide| {
+                    sys.mode_is_valid(m, t, y)
+                })
+                .map_err(|e| bad(&e))?,
+            ),
+            _ => return Err(bad("planetary stages do not fit the parameters")),
+        };
+        let integ_t = with_integ!(&integ, it => it.t);
+        check_restored(&sys.inputs, self.t, integ_t)?;
         let history_ok = sys.lines.borrow().iter().all(|l| {
             let newest = l.time(l.last);
-            newest <= integ.t + l.dt && newest >= integ.t - l.td - 2.0 * l.dt || l.last == 0
+            newest <= integ_t + l.dt && newest >= integ_t - l.td - 2.0 * l.dt || l.last == 0
         });
         if !history_ok {
             return Err(bad("wave-shaft history does not reach the solver time"));
         }
-        if !mode_ok(&self.mode_before, self.t, &integ.state_at(self.t).0) {
+        if !sys.mode_is_valid(&self.mode_before, self.t, &integ.state_at(self.t).0) {
             return Err(bad("previous discrete state is not valid"));
         }
         let mut dt = Drivetrain {
@@ -249,7 +349,7 @@ impl Model for Drivetrain {
     }
 
     fn set_stop(&mut self, stop: crate::integrator::Stop) {
-        self.integ.stop = stop;
+        with_integ!(&mut self.integ, it => it.stop = stop);
     }
 
     fn inputs_set(&mut self, slot: usize) {
@@ -267,7 +367,11 @@ impl Model for Drivetrain {
         if v == vr::MOTOR_TAU_LINE || v == vr::LOAD_TAU_LINE {
             return self.tau_line(v == vr::LOAD_TAU_LINE, inputs);
         }
-        let i = (v - vr::MOTOR_PHI) as usize;
+        let i = if v >= vr::PL_OUT {
+            N_OUT + (v - vr::PL_OUT) as usize
+        } else {
+            (v - vr::MOTOR_PHI) as usize
+        };
         if InputSignal::all_same(&inputs[..N_INPUTS], &self.sys.inputs) {
             self.out[i]
         } else {
@@ -308,7 +412,7 @@ impl Model for Drivetrain {
     }
 
     fn step_limit(&self) -> Option<(f64, &'static str)> {
-        Some((self.integ.max_step, "maxStep"))
+        Some((self.integ.max_step(), "maxStep"))
     }
 
     fn initialization_report(&self) -> Option<String> {
@@ -365,5 +469,7 @@ impl Model for Drivetrain {
 
 #[cfg(test)]
 mod equilibrium_tests;
+#[cfg(test)]
+mod planetary_tests;
 #[cfg(test)]
 mod tests;

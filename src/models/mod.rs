@@ -10,6 +10,7 @@ pub mod mesh;
 pub mod induction_motor;
 pub mod load;
 pub mod params;
+pub mod planetary;
 pub mod planetary_stage;
 #[macro_use]
 pub mod port;

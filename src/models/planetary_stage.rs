@@ -17,7 +17,7 @@
 //! `gamma_sn = frac(z_s psi_n/(2 pi))` of a cycle, its ring mesh by
 //! `gamma_rn = frac(-z_r psi_n/(2 pi))`, and within a planet the ring mesh lags the sun mesh
 //! by `frac(z_p/2 - 1/2)` (standard teeth: 0 for odd, 1/2 for even `z_p`; for double planets
-//! from the pair's geometry, [`build::idler_lag`]).
+//! from the pair's geometry, [`crate::models::planetary::idler_lag`]).
 //!
 //! Energy bookkeeping \[J\], exact as in GearStage: `stored = T + sum k g^2/2`,
 //! `input' = sum tau_f w_f`, `dissipated' = sum (F - k g) x'`,

@@ -56,23 +56,67 @@ pub(super) fn train_from_params(
             ),
         ));
     }
-    // Bodies: motor, (pinion, wheel) per stage, load.
+    // Bodies: motor, (pinion, wheel) per stage (a planetary stage's input and output
+    // members), load.
     let mut j_body = vec![j_motor];
     let mut meshes = Vec::new();
     let mut radii = Vec::new();
+    let mut planetary = Vec::new();
+    let mut extra = Vec::new();
+    let mut kinds = Vec::new();
     for i in 1..=n_stages {
         let b = stage_base(i);
         let pos = |v| params::positive(&TABLE, values, v);
-        j_body.push(pos(b)?);
-        j_body.push(pos(b + 1)?);
-        radii.push((pos(b + 2)?, pos(b + 3)?));
-        meshes.push(MeshCoupling::from_params(&MeshParams {
+        let mesh = MeshCoupling::from_params(&MeshParams {
             values,
             strings,
             resources,
             table: &TABLE,
             map: mesh_map(i),
-        })?);
+        })?;
+        match params::param(values, planetary_base(i)) {
+            1.0 => {
+                j_body.push(pos(b)?);
+                j_body.push(pos(b + 1)?);
+                radii.push((pos(b + 2)?, pos(b + 3)?));
+                meshes.push(mesh);
+                kinds.push(None);
+            }
+            2.0 => {
+                let planets: usize = planetary.iter().map(|p: &PlanetStage| p.n).sum();
+                let (ps, j_in, j_out, mut laws) =
+                    super::planetary::from_params(values, strings, resources, i, planets)?;
+                j_body.push(j_in);
+                j_body.push(j_out);
+                radii.push(ps.chain_radii());
+                meshes.push(laws.remove(0));
+                extra.push(laws);
+                kinds.push(Some(planetary.len()));
+                planetary.push(ps);
+            }
+            x => {
+                return Err(ModelError::var(
+                    TABLE[planetary_base(i) as usize].name,
+                    format!("must be 1 (spur stage) or 2 (planetary stage), got {x}"),
+                ))
+            }
+        }
+    }
+    // The planets' other meshes after the stages' own: planet 1's sun mesh is the stage's,
+    // then the sun meshes of planets 2..N and the ring meshes of planets 1..N.
+    let mut blocks: Vec<(usize, bool)> = (0..n_stages).map(|i| (i, false)).collect();
+    for (ps, laws) in planetary.iter_mut().zip(extra) {
+        ps.sun = vec![ps.stage];
+        for (j, law) in laws.into_iter().enumerate() {
+            let ring = j + 1 >= ps.n;
+            if ring {
+                ps.ring.push(meshes.len());
+            } else {
+                ps.sun.push(meshes.len());
+            }
+            blocks.push((ps.stage, ring));
+            meshes.push(law);
+        }
     }
     j_body.push(j_load);
     let mut shafts = Vec::new();
@@ -91,13 +135,29 @@ pub(super) fn train_from_params(
     ];
     let mut held = [InputSignal::default(); N_INPUTS];
     held.copy_from_slice(&inputs[..N_INPUTS]);
-    let chain = Chain::connect(&shafts, &j_body, &radii, w0, t0);
+    let chain = Chain::connect(&shafts, &j_body, &radii, &kinds, w0, t0);
     let inv_j = chain.j_dof.iter().map(|j| 1.0 / j).collect();
     let kinks = law.breakpoints().into_iter().filter(|&k| k > t0).collect();
-    // A time-varying backlash starts at the start angle 0 and speed of each pinion.
+    // A time-varying backlash starts at the start angle 0 and speed of each pinion (of a
+    // planetary stage's meshes: their excitation speeds).
+    let mut w_exc: Vec<f64> = (0..meshes.len())
+        .map(|i| chain.w_body.get(1 + 2 * i).copied().unwrap_or(0.0))
+        .collect();
+    for ps in &planetary {
+        let (wi, wo) = (
+            chain.w_body[1 + 2 * ps.stage],
+            chain.w_body[2 + 2 * ps.stage],
+        );
+        let (ws, wc) = if ps.sun_input { (wi, wo) } else { (wo, wi) };
+        let exc = ps.excitations((0.0, ws), (0.0, wc));
+        for n in 0..ps.n {
+            w_exc[ps.sun[n]] = exc[0].1;
+            w_exc[ps.ring[n]] = exc[1].1;
+        }
+    }
     for (i, m) in meshes.iter_mut().enumerate() {
-        m.start(t0, 0.0, chain.w_body[1 + 2 * i]);
-        m.prepare_step(t0, t0, &|r| mesh_name(i, r))?;
+        m.start(t0, 0.0, w_exc[i]);
+        m.prepare_step(t0, t0, &|r| super::planetary::block_name(&blocks, i, r))?;
     }
     let sys = Train {
         n_stages,
@@ -108,6 +168,8 @@ pub(super) fn train_from_params(
         j_body,
         shafts,
         meshes,
+        blocks,
+        planetary,
         pinion_dof: chain.pinion_dof,
         motor,
         law,
@@ -150,6 +212,7 @@ impl Chain {
         shafts: &[ShaftSpec],
         j_body: &[f64],
         radii: &[(f64, f64)],
+        kinds: &[Option<usize>],
         w0: f64,
         t0: f64,
     ) -> Chain {
@@ -200,7 +263,15 @@ impl Chain {
                 let stage = b / 2;
                 let (rb_a, rb_b) = radii[stage];
                 w_body.push(rb_a * w_left / rb_b);
-                conns.push(Conn::Mesh { stage, rb_a, rb_b });
+                conns.push(match kinds[stage] {
+                    None => Conn::Mesh { stage, rb_a, rb_b },
+                    Some(p) => Conn::Planetary {
+                        stage,
+                        rb_a,
+                        rb_b,
+                        p,
+                    },
+                });
             }
             dof_of.push(d + 1);
             j_dof.push(right_j);
@@ -218,10 +289,14 @@ impl Chain {
 
 /// Per-state relative tolerances and nominal magnitudes of the drive `sys` (absolute
 /// floors are `rtol*nominal`; unused states are off).
-pub(super) fn tolerances(sys: &Train, rtol: f64, w0: f64) -> (State, State) {
+pub(super) fn tolerances<const S: usize>(
+    sys: &Train,
+    rtol: f64,
+    w0: f64,
+) -> (SVector<f64, S>, SVector<f64, S>) {
     let nd = sys.n_dof();
-    let mut rel = State::zeros();
-    let mut nominal = State::repeat(1.0);
+    let mut rel = SVector::<f64, S>::zeros();
+    let mut nominal = SVector::<f64, S>::repeat(1.0);
     let w_nom = sys
         .motor
         .as_ref()
@@ -239,6 +314,27 @@ pub(super) fn tolerances(sys: &Train, rtol: f64, w0: f64) -> (State, State) {
                 let m_red =
                     crate::physics::reduced_mass(sys.j_dof[k], rb_a, sys.j_dof[k + 1], rb_b);
                 (l, l * (m.k_ref() / m_red).sqrt())
+            }
+            Conn::Planetary { p, .. } => {
+                // sigma = delta_sn + delta_rn: both meshes' scales; each planet's delta_sn
+                // the sun mesh's.
+                let ps = &sys.planetary[p];
+                let (ks, kc) = ps.members(k);
+                let (m_s, m_r) = ps.effective_masses(sys.j_dof[ks], sys.j_dof[kc]);
+                let (sun, ring) = (&sys.meshes[ps.sun[0]], &sys.meshes[ps.ring[0]]);
+                let (ls, lr) = (sun.length_scale(0.0), ring.length_scale(0.0));
+                let (ws, wr) = (
+                    ls * (sun.k_ref() / m_s).sqrt(),
+                    lr * (ring.k_ref() / m_r).sqrt(),
+                );
+                for n in 0..ps.n {
+                    let i = ps.state0 + 2 * n;
+                    rel[i] = rtol;
+                    rel[i + 1] = rtol;
+                    nominal[i] = ls;
+                    nominal[i + 1] = ws;
+                }
+                (ls + lr, ws + wr)
             }
             _ => (1e-6, 1e-6 * w_nom),
         };

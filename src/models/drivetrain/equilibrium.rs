@@ -120,7 +120,7 @@ impl StageStatics for SpurStatics<'_> {
 /// The start of the drive in its quasi-static state.
 #[derive(Clone, Debug)]
 pub(super) struct StaticStart {
-    pub y: State,
+    pub y: Wide,
     /// The rigid-body acceleration of the motor DOF \[rad/s2\].
     pub a0: f64,
     /// The mesh force of each stage \[N\].
@@ -135,6 +135,10 @@ impl Train {
                 mesh: &self.meshes[stage],
                 rb_a,
                 rb_b,
+            })),
+            Conn::Planetary { p, .. } => Some(Box::new(super::planetary::PlanetaryStatics {
+                ps: &self.planetary[p],
+                meshes: &self.meshes,
             })),
             _ => None,
         }
@@ -165,7 +169,7 @@ impl Train {
                     let l = &self.lines.borrow()[line];
                     (1.0, l.z * l.td)
                 }
-                Conn::Mesh { .. } => {
+                Conn::Mesh { .. } | Conn::Planetary { .. } => {
                     let s = self.stage_statics(c).expect("a stage connection");
                     (s.ratio(), s.internal_inertia())
                 }
@@ -187,7 +191,7 @@ impl Train {
         let j_red: f64 = (0..nd).map(|d| self.j_dof[d] * r[d] * r[d]).sum::<f64>()
             + (0..nd - 1).map(|k| j_conn[k] * r[k] * r[k]).sum::<f64>();
         let a0 = (0..nd).map(|d| tau[d] * r[d]).sum::<f64>() / j_red;
-        let mut y = State::zeros();
+        let mut y = Wide::zeros();
         y[1] = w0;
         let mut forces = vec![0.0; self.n_stages];
         let (mut phi, mut w, mut t_pass) = (0.0, w0, 0.0);
@@ -220,6 +224,38 @@ impl Train {
                     let tr = s.transfer(t_pass, alpha, t0, phi, w);
                     t_pass = tr.tau_out;
                     forces[stage] = tr.forces[0];
+                    (tr.coords[0], s.output_motion(phi, w, &tr.coords))
+                }
+                Conn::Planetary { stage, p, .. } => {
+                    // Every mesh's excitation restarts at the rigid motion from the input.
+                    let ps = self.planetary[p].clone();
+                    let (a, b) = ps.chain_radii();
+                    let (po, wo) = (a * phi / b, a * w / b);
+                    let (sun, car) = if ps.sun_input {
+                        ((phi, w), (po, wo))
+                    } else {
+                        ((po, wo), (phi, w))
+                    };
+                    let exc = ps.excitations(sun, car);
+                    let blocks = self.blocks.clone();
+                    for (idx, k) in ps
+                        .sun
+                        .iter()
+                        .map(|i| (*i, 0))
+                        .chain(ps.ring.iter().map(|i| (*i, 1)))
+                    {
+                        let m = &mut self.meshes[idx];
+                        m.start(t0, exc[k].0, exc[k].1);
+                        m.prepare_step(t0, t0, &|v| super::planetary::block_name(&blocks, idx, v))?;
+                    }
+                    let s = self.stage_statics(&c).expect("a stage connection");
+                    let tr = s.transfer(t_pass, alpha, t0, phi, w);
+                    t_pass = tr.tau_out;
+                    forces[stage] = tr.forces.iter().sum();
+                    for (n, (d, dd)) in tr.coords[1..].iter().enumerate() {
+                        y[ps.state0 + 2 * n] = *d;
+                        y[ps.state0 + 2 * n + 1] = *dd;
+                    }
                     (tr.coords[0], s.output_motion(phi, w, &tr.coords))
                 }
             };

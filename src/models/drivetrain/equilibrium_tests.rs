@@ -131,7 +131,7 @@ fn balanced_start_stays_in_equilibrium() {
     let mut d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
     assert!(st.a0(tau0).abs() < 1e-12);
     let f = st.forces(0.0);
-    let y0 = d.integ.y;
+    let y0 = d.integ.chain().y;
     // The static values from the statics above: meshes (connections 1, 2, 4 are shaft 1
     // (wave), mesh 1, shaft 2 (massless), mesh 2, mesh 3 (shaft 3 rigid), shaft 4 (wave)).
     let k = |i: usize| get(&v, &format!("stage[{i}].mesh.k_mean"));
@@ -167,7 +167,7 @@ fn balanced_start_stays_in_equilibrium() {
         d.do_step(&u, k as f64 * 1e-3, 1e-3).unwrap();
     }
     assert!((d.t - 0.05).abs() < 1e-15);
-    let y = d.integ.y;
+    let y = d.integ.chain().y;
     let (mut worst_q, mut worst_w) = (0.0f64, 0.0f64);
     for c in 0..expect.len() {
         worst_q = worst_q.max(rel(y[2 + 2 * c], y0[2 + 2 * c]));
@@ -183,7 +183,7 @@ fn balanced_start_stays_in_equilibrium() {
             "stage {} on its drive flank",
             i + 1
         );
-        assert_eq!(d.integ.mode.mesh[i].impacts, 0);
+        assert_eq!(d.integ.chain().mode.mesh[i].impacts, 0);
     }
     println!("balanced: worst relative drift of q {worst_q:e}, of the speeds {worst_w:e}");
     assert!(worst_q < 1e-9, "deflections drift by {worst_q:e}");
@@ -230,7 +230,7 @@ fn unbalanced_start_accelerates_uniformly() {
     assert!(rel(d.output(vr::MOTOR_W, &u), W0 + a0 * t) < 1e-9);
     assert!(rel(d.output(vr::LOAD_W, &u), st.r_load * (W0 + a0 * t)) < 1e-9);
     for i in 0..3 {
-        assert_eq!(d.integ.mode.mesh[i].impacts, 0);
+        assert_eq!(d.integ.chain().mode.mesh[i].impacts, 0);
     }
 }
 
@@ -244,7 +244,7 @@ fn default_start_is_the_w_start_state() {
     let d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
     let mut y = State::zeros();
     y[1] = W0;
-    assert_eq!(d.integ.y, y);
+    assert_eq!(d.integ.chain().y, y);
     // The kinematic start speeds carried through the ratios as the chain is built.
     let mut w = W0;
     let lines = d.sys.lines.borrow();
@@ -254,15 +254,18 @@ fn default_start_is_the_w_start_state() {
                 let l = &lines[line];
                 assert_eq!(*l, WaveHistory::new(l.z, l.td, l.n, 0.0, w, w));
             }
-            Conn::Mesh { rb_a, rb_b, .. } => w = rb_a * w / rb_b,
+            Conn::Mesh { rb_a, rb_b, .. } | Conn::Planetary { rb_a, rb_b, .. } => {
+                w = rb_a * w / rb_b
+            }
             Conn::Massless { .. } => {}
         }
     }
     assert_eq!(lines.len(), 2);
     assert_eq!(TABLE[vr::START_EQ as usize].start, Some(0.0));
+    // Appended after the rows of before (only the planetary rows come after it).
     assert_eq!(
         vr::START_EQ,
-        vr::COUNT - 1,
+        vr::PLANETARY - 1,
         "appended: no value reference moves"
     );
 }
@@ -284,13 +287,13 @@ fn model_exchange_starts_in_the_same_state() {
         assert!(d.refusal().is_none());
         let mut x = vec![0.0; N];
         d.states(&mut x);
-        assert_eq!(&x[..], d.integ.y.as_slice());
+        assert_eq!(&x[..], d.integ.chain().y.as_slice());
         assert!(x[2] != 0.0 && x[4] != 0.0);
         let mut dx = vec![0.0; N];
         d.derivatives(&mut dx);
         // The static state's accelerations, from the same torques and inertias.
         let mut j_red = 0.0;
-        let (_, w) = d.sys.kinematics(&d.integ.y);
+        let (_, w) = d.sys.kinematics(&d.integ.chain().y);
         for (wd, j) in w.iter().zip(&d.sys.j_dof) {
             let r = wd / W0;
             j_red += j * r * r;

@@ -1,9 +1,11 @@
 //! The Drivetrain in Model Exchange ([`crate::models::exchange`]) with rigid or massless
 //! shafts: the chain's states, every mesh's event indicators ([`ME_INDICATORS`] per stage,
 //! stage by stage), the load law's kinks and the random-backlash grids as time events.
-//! Wave shafts (`shaftModel = 2`) make the drive a system with delays and are refused.
+//! Wave shafts (`shaftModel = 2`) make the drive a system with delays and are refused;
+//! planetary stages (`stage[i].type = 2`, whose planets add states beyond the chain's) too:
+//! Co-Simulation only.
 use super::*;
-use crate::models::exchange::{EventUpdate, Exchange, StateVar};
+use crate::models::exchange::{integrated, EventUpdate, Exchange, StateVar};
 use crate::models::mesh::ME_INDICATORS;
 
 /// Indicators: one block per possible stage.
@@ -70,28 +72,66 @@ impl Exchange for Drivetrain {
                 "2 (wave method) makes the drive a system with delays (d'Alembert's waves travel the shaft in T_d), not an ODE, and has no Model Exchange form: use rigid (0) or massless (1) shafts in Model Exchange, or Co-Simulation for wave shafts",
             ));
         }
+        if let Some(ps) = self.sys.planetary.first() {
+            return Some(ModelError::var(
+                TABLE[planetary_base(ps.stage + 1) as usize].name,
+                "2 (planetary stage) adds the planets' states to the chain's, which the Model Exchange interface of the Drivetrain does not declare: use Co-Simulation for planetary stages",
+            ));
+        }
         crate::models::port::me_refusal(&self.sys.ports, &["motor.", "load."])
     }
-    crate::exchange_integrated!();
+    // The chain's integrator (planetary stages are refused above; their wide integrator is
+    // never offered: its states do not fit the declared ones).
+    fn set_time(&mut self, t: f64) {
+        self.t = t;
+        with_integ!(&mut self.integ, it => integrated::set_time(it, t));
+    }
+    fn states(&self, x: &mut [f64]) {
+        if let Integ::Chain(it) = &self.integ {
+            integrated::states(it, self.t, x);
+        }
+    }
+    fn set_states(&mut self, x: &[f64]) {
+        if let Integ::Chain(it) = &mut self.integ {
+            integrated::set_states(it, x);
+        }
+    }
+    fn nominals(&self, x: &mut [f64]) {
+        if let Integ::Chain(it) = &self.integ {
+            integrated::nominals(it, x);
+        }
+    }
+    fn derivatives(&self, dx: &mut [f64]) {
+        if let Integ::Chain(it) = &self.integ {
+            integrated::derivatives(&self.sys, it, self.t, dx);
+        }
+    }
+    fn take_inputs(&mut self, inputs: &[InputSignal]) {
+        integrated::take_inputs(&mut self.sys, inputs);
+    }
     fn indicators(&self, z: &mut [f64]) {
         z[..INDICATORS].fill(1.0);
-        let kin = self.sys.mesh_kin(self.t, &self.integ.y);
-        for (i, mesh) in self.sys.meshes.iter().enumerate() {
+        let kin = self.sys.mesh_kin(self.t, &self.integ.y());
+        let mode = self.integ.mode();
+        for (i, mesh) in self.sys.meshes.iter().enumerate().take(MAX_STAGES) {
             if let Some(k) = &kin[i] {
                 let block = &mut z[i * ME_INDICATORS..(i + 1) * ME_INDICATORS];
-                mesh.me_indicators(&self.integ.mode.mesh[i], k, block);
+                mesh.me_indicators(&mode.mesh[i], k, block);
             }
         }
     }
     fn event_update(&mut self) -> Result<EventUpdate, ModelError> {
-        let (mode, y) = (self.integ.mode, self.integ.y);
+        let (mode, y) = (self.integ.mode(), self.integ.y());
         self.mode_before = mode;
-        self.integ.settle(&self.sys);
+        let sys = &self.sys;
+        with_integ!(&mut self.integ, it => {
+            it.settle(sys);
+        });
         let t = self.t;
         // The load law's segment at a time event (its indicator `kink - t` is 0 there, not
         // yet negative as after a located event).
         let seg = self.sys.kinks.partition_point(|&k| k <= t);
-        self.integ.mode.load_seg = seg;
+        with_integ!(&mut self.integ, it => it.mode.load_seg = seg);
         let mut next_time = self.sys.kinks.get(seg).copied();
         for (i, m) in self.sys.meshes.iter_mut().enumerate() {
             if let Some(g) = m.me_next_time_event(t, &|r| mesh_name(i, r))? {
@@ -99,8 +139,8 @@ impl Exchange for Drivetrain {
             }
         }
         Ok(EventUpdate {
-            discrete_changed: self.integ.mode != mode,
-            states_changed: self.integ.y != y,
+            discrete_changed: self.integ.mode() != mode,
+            states_changed: self.integ.y() != y,
             next_time,
         })
     }

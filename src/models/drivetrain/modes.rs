@@ -2,17 +2,52 @@
 use super::*;
 
 /// Linearised chain at mean mesh stiffness: DOF mass matrix and, per connection, the
-/// stiffness it adds (`lumped`) or the wave shaft it is.
+/// stiffness it adds (`lumped`) or the wave shaft it is. The planets of planetary stages are
+/// coordinates after the chain's DOFs (their absolute angles, inertia `J_p`), each joined to
+/// the sun's and the carrier's DOFs by its sun mesh `delta_sn = rb_s phi_s - (rb_s + rb_p)
+/// phi_c + rb_p phi_n` and its ring mesh `delta_rn = -(rb_r - rb_p) phi_c - rb_p phi_n`.
 pub(super) fn natural_frequencies(sys: &Train) -> Result<([f64; N_FREQ], String), ModelError> {
     let nd = sys.n_dof();
-    let m = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(sys.j_dof.clone()));
+    let n_pl: usize = sys.planetary.iter().map(|p| p.n).sum();
+    let ns = nd + n_pl;
+    let mut jd = sys.j_dof.clone();
+    for ps in &sys.planetary {
+        jd.extend(std::iter::repeat_n(ps.j_p, ps.n));
+    }
+    let m = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(jd));
     // Static part of K and the wave shafts (k, Z, T_d).
-    let mut k = DMatrix::<f64>::zeros(nd, nd);
+    let mut k = DMatrix::<f64>::zeros(ns, ns);
     let mut waves = Vec::new();
     for (i, c) in sys.conns.iter().enumerate() {
         let (ga, gb, kc) = match *c {
             Conn::Massless { c, .. } => (1.0, -1.0, c),
             Conn::Mesh { stage, rb_a, rb_b } => (rb_a, rb_b, sys.meshes[stage].k_mean()),
+            Conn::Planetary { p, .. } => {
+                let ps = &sys.planetary[p];
+                let (ks, kc) = ps.members(i);
+                let [rbs, rbp, _, rbr] = ps.rb;
+                for n in 0..ps.n {
+                    let pn = nd + ps.planet0 + n;
+                    let springs = [
+                        (
+                            sys.meshes[ps.sun[n]].k_mean(),
+                            [(ks, rbs), (kc, -(rbs + rbp)), (pn, rbp)],
+                        ),
+                        (
+                            sys.meshes[ps.ring[n]].k_mean(),
+                            [(kc, -(rbr - rbp)), (pn, -rbp), (pn, 0.0)],
+                        ),
+                    ];
+                    for (kk, g) in springs {
+                        for &(a, ga) in &g {
+                            for &(b, gb) in &g {
+                                k[(a, b)] += kk * ga * gb;
+                            }
+                        }
+                    }
+                }
+                continue;
+            }
             Conn::Wave { line, .. } => {
                 let l = &sys.lines.borrow()[line];
                 waves.push((i, l.z, l.td));
@@ -72,17 +107,22 @@ pub(super) fn natural_frequencies(sys: &Train) -> Result<([f64; N_FREQ], String)
     // The determinant on stack matrices (unused rows: identity), each row divided by its
     // mass (no overflow): one evaluation costs about a microsecond.
     type Big = nalgebra::SMatrix<f64, MAX_BODIES, MAX_BODIES>;
+    if ns > MAX_BODIES {
+        return Err(ModelError::msg(format!(
+            "natural frequencies of the linearised drive: {ns} coordinates with wave shafts and planets, more than the {MAX_BODIES} of the frequency scan: use lumped shafts with this many planets"
+        )));
+    }
     let mut k_s = Big::identity();
     let mut inv_m = [0.0; MAX_BODIES];
-    for i in 0..nd {
+    for i in 0..ns {
         inv_m[i] = 1.0 / m[(i, i)];
-        for j in 0..nd {
+        for j in 0..ns {
             k_s[(i, j)] = k[(i, j)] * inv_m[i];
         }
     }
     let det = |w: f64| {
         let mut a = k_s;
-        for i in 0..nd {
+        for i in 0..ns {
             a[(i, i)] -= w * w;
         }
         for &(i, z, td) in &waves {

@@ -3,7 +3,7 @@ use super::*;
 
 impl Drivetrain {
     pub(super) fn outputs(&self, inputs: &[InputSignal]) -> Vec<f64> {
-        let mut out = vec![0.0; N_OUT];
+        let mut out = vec![0.0; N_OUT + N_PL_OUT];
         self.fill_outputs(inputs, &mut out);
         out
     }
@@ -32,8 +32,9 @@ impl Drivetrain {
         out[o(vr::LOAD_A)] = v.alpha[nd - 1];
         out[o(vr::LOAD_TAU_LAW)] = v.tau_law;
         let sat = |n: u64| n.min(i32::MAX as u64) as f64;
-        out[o(vr::STEPS)] = sat(self.integ.stats.steps);
-        out[o(vr::RHS_EVALS)] = sat(self.integ.stats.rhs_evals);
+        let stats = self.integ.stats();
+        out[o(vr::STEPS)] = sat(stats.steps);
+        out[o(vr::RHS_EVALS)] = sat(stats.rhs_evals);
         // Connection torques by shaft, and the rigid shafts' reactions.
         let mut shaft_tau = [(0.0, 0.0); MAX_SHAFTS];
         for (k, c) in sys.conns.iter().enumerate() {
@@ -49,6 +50,29 @@ impl Drivetrain {
                     out[base + 2] = mode.mesh[stage].contact.code(kin.x) as f64;
                     out[base + 3] = rb_b * v.force[stage];
                 }
+                Conn::Planetary { stage, p, .. } => {
+                    // The sum of the sun-mesh forces, the chain coordinate +-sigma, planet 1's
+                    // sun-mesh contact, the torque on the output member.
+                    let base = o(vr::STAGE_OUT + STAGE_OUTS * stage as u32);
+                    let kin = v.kin[stage].expect("mesh kinematics");
+                    out[base] = v.force[stage];
+                    out[base + 1] = y[2 + 2 * k];
+                    out[base + 2] = mode.mesh[stage].contact.code(kin.x) as f64;
+                    out[base + 3] = v.conn_tau[k].1;
+                    let ps = &sys.planetary[p];
+                    let total = v.force[stage];
+                    for n in 0..ps.n {
+                        let at = |q| N_OUT + (pl_out(stage + 1, q, n) - vr::PL_OUT) as usize;
+                        let fs = v.mforce[ps.sun[n]];
+                        out[at(0)] = fs;
+                        out[at(1)] = v.mforce[ps.ring[n]];
+                        out[at(2)] = if total != 0.0 {
+                            ps.n as f64 * fs / total
+                        } else {
+                            1.0
+                        };
+                    }
+                }
             }
         }
         for (s, spec) in sys.shafts.iter().enumerate() {
@@ -59,15 +83,16 @@ impl Drivetrain {
                 let other = if s == 0 {
                     v.tau_el + sys.ports[0].torque(&sys.inputs, self.t, v.w[0])
                 } else {
-                    let rb_b = match sys
-                        .conns
+                    // What stage s delivers to its output member.
+                    sys.conns
                         .iter()
-                        .find(|c| matches!(c, Conn::Mesh { stage, .. } if *stage == s - 1))
-                    {
-                        Some(Conn::Mesh { rb_b, .. }) => *rb_b,
-                        _ => 0.0,
-                    };
-                    rb_b * v.force[s - 1]
+                        .position(|c| match c {
+                            Conn::Mesh { stage, .. } | Conn::Planetary { stage, .. } => {
+                                *stage == s - 1
+                            }
+                            _ => false,
+                        })
+                        .map_or(0.0, |k| v.conn_tau[k].1)
                 };
                 let ta = sys.j_body[body] * v.alpha[sys.dof_of[body]] - other;
                 shaft_tau[s] = (ta, -ta);

@@ -11,6 +11,14 @@ pub(super) enum Conn {
     Wave { shaft: usize, line: usize, d: f64 },
     /// Mesh of stage `stage` (0-based).
     Mesh { stage: usize, rb_a: f64, rb_b: f64 },
+    /// Planetary stage `stage` (0-based), `Train::planetary[p]`: the chain coordinate
+    /// `q = rb_a phi_k - rb_b phi_k+1` is `+-sigma` ([`super::planetary`]).
+    Planetary {
+        stage: usize,
+        rb_a: f64,
+        rb_b: f64,
+        p: usize,
+    },
 }
 
 /// The drive: parameters, wave histories and current inputs.
@@ -27,8 +35,14 @@ pub struct Train {
     pub(super) j_body: Vec<f64>,
     /// Shafts: kind and damper.
     pub(super) shafts: Vec<ShaftSpec>,
+    /// The mesh laws: one per stage (a planetary stage's: planet 1's sun mesh), then the
+    /// other meshes of the planetary stages' planets.
     pub(super) meshes: Vec<MeshCoupling>,
-    /// DOF of each stage's pinion.
+    /// Each mesh's block: `(stage, ring mesh)`.
+    pub(super) blocks: Vec<(usize, bool)>,
+    /// The planetary stages.
+    pub(super) planetary: Vec<PlanetStage>,
+    /// DOF of each stage's pinion (a planetary stage's input member).
     pub(super) pinion_dof: Vec<usize>,
     pub(super) motor: Option<Electrics>,
     pub(super) law: LoadLaw,
@@ -44,7 +58,7 @@ crate::driven_by_field!(Train, ports);
 /// Discrete state: the mesh modes and the segment between kinks of the load law.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrainMode {
-    pub(super) mesh: [Mode; MAX_STAGES],
+    pub(super) mesh: [Mode; MAX_MESHES],
     pub(super) load_seg: usize,
 }
 
@@ -56,8 +70,14 @@ pub(super) struct Eval {
     pub(super) alpha: [f64; MAX_BODIES],
     /// Torque the connection applies to its left and right DOF.
     pub(super) conn_tau: [(f64, f64); MAX_BODIES],
+    /// Kinematics of each stage's mesh (a planetary stage's: planet 1's sun mesh).
     pub(super) kin: [Option<Kin>; MAX_STAGES],
+    /// Each stage's mesh force (a planetary stage's: the sum of its sun-mesh forces).
     pub(super) force: [f64; MAX_STAGES],
+    /// Every mesh's force.
+    pub(super) mforce: [f64; MAX_MESHES],
+    /// Accelerations of the planets' coordinates `delta_sn''`, planet by planet.
+    pub(super) pdd: [f64; MAX_DT_PLANETS],
     pub(super) tau_el: f64,
     pub(super) i_s: f64,
     pub(super) tau_law: f64,
@@ -71,7 +91,10 @@ impl Train {
 
     /// Absolute angles and speeds of the DOFs from the state.
     #[inline]
-    pub(super) fn kinematics(&self, y: &State) -> ([f64; MAX_BODIES], [f64; MAX_BODIES]) {
+    pub(super) fn kinematics<const S: usize>(
+        &self,
+        y: &SVector<f64, S>,
+    ) -> ([f64; MAX_BODIES], [f64; MAX_BODIES]) {
         let mut phi = [0.0; MAX_BODIES];
         let mut w = [0.0; MAX_BODIES];
         phi[0] = y[0];
@@ -79,7 +102,7 @@ impl Train {
         for (k, c) in self.conns.iter().enumerate() {
             let (q, qd) = (y[2 + 2 * k], y[3 + 2 * k]);
             match *c {
-                Conn::Mesh { rb_a, rb_b, .. } => {
+                Conn::Mesh { rb_a, rb_b, .. } | Conn::Planetary { rb_a, rb_b, .. } => {
                     phi[k + 1] = (rb_a * phi[k] - q) / rb_b;
                     w[k + 1] = (rb_a * w[k] - qd) / rb_b;
                 }
@@ -92,18 +115,25 @@ impl Train {
         (phi, w)
     }
 
-    pub(super) fn psi(y: &State) -> [f64; 4] {
+    pub(super) fn psi<const S: usize>(y: &SVector<f64, S>) -> [f64; 4] {
         [y[PSI], y[PSI + 1], y[PSI + 2], y[PSI + 3]]
     }
 
     #[inline]
-    pub(super) fn eval(&self, mode: &TrainMode, t: f64, y: &State) -> Eval {
+    pub(super) fn eval<const S: usize>(
+        &self,
+        mode: &TrainMode,
+        t: f64,
+        y: &SVector<f64, S>,
+    ) -> Eval {
         let (phi, w) = self.kinematics(y);
         let nd = self.n_dof();
         let mut tau = [0.0; MAX_BODIES];
         let mut conn_tau = [(0.0, 0.0); MAX_BODIES];
         let mut kin = [None; MAX_STAGES];
         let mut force = [0.0; MAX_STAGES];
+        let mut mforce = [0.0; MAX_MESHES];
+        let mut tau_p = [0.0; MAX_DT_PLANETS];
         let (mut tau_el, mut i_s, mut psi_rates) = (0.0, 0.0, [0.0; 4]);
         if let Some(el) = &self.motor {
             let e = el.eval(
@@ -137,7 +167,34 @@ impl Train {
                     let f = m.force(&mode.mesh[stage], &kn).f;
                     kin[stage] = Some(kn);
                     force[stage] = f;
+                    mforce[stage] = f;
                     (-rb_a * f, rb_b * f)
+                }
+                Conn::Planetary { stage, p, .. } => {
+                    let ps = &self.planetary[p];
+                    let (ks, kc) = ps.members(k);
+                    let exc = ps.excitations((phi[ks], w[ks]), (phi[kc], w[kc]));
+                    let sig = (ps.sigma(q), ps.sigma(qd));
+                    let mut f = [(0.0, 0.0); MAX_PLANETS];
+                    for (n, fn_) in f.iter_mut().enumerate().take(ps.n) {
+                        let (kns, knr) = ps.kins(&self.meshes, t, &exc, sig, y, n);
+                        let (is, ir) = (ps.sun[n], ps.ring[n]);
+                        let fs = self.meshes[is].force(&mode.mesh[is], &kns).f;
+                        let fr = self.meshes[ir].force(&mode.mesh[ir], &knr).f;
+                        if n == 0 {
+                            kin[stage] = Some(kns);
+                        }
+                        (mforce[is], mforce[ir]) = (fs, fr);
+                        force[stage] += fs;
+                        *fn_ = (fs, fr);
+                    }
+                    let tq = ps.torques(&f[..ps.n]);
+                    tau_p[ps.planet0..ps.planet0 + ps.n].copy_from_slice(&tq.tau_p[..ps.n]);
+                    if ps.sun_input {
+                        (tq.tau_s, tq.tau_c)
+                    } else {
+                        (tq.tau_c, tq.tau_s)
+                    }
                 }
             };
             conn_tau[k] = (left, right);
@@ -148,6 +205,15 @@ impl Train {
         for d in 0..nd {
             alpha[d] = tau[d] * self.inv_j[d];
         }
+        let mut pdd = [0.0; MAX_DT_PLANETS];
+        for (ps, c) in self.planetary.iter().zip(self.planetary_conns()) {
+            let (ks, kc) = ps.members(c);
+            let [rbs, rbp, _, _] = ps.rb;
+            let rel = rbs * (alpha[ks] - alpha[kc]) - rbp * alpha[kc];
+            for n in ps.planet0..ps.planet0 + ps.n {
+                pdd[n] = rel + rbp * tau_p[n] / ps.j_p;
+            }
+        }
         Eval {
             phi,
             w,
@@ -155,6 +221,8 @@ impl Train {
             conn_tau,
             kin,
             force,
+            mforce,
+            pdd,
             tau_el,
             i_s,
             tau_law,
@@ -162,16 +230,29 @@ impl Train {
         }
     }
 
-    pub(super) fn derivatives(&self, y: &State, v: &Eval) -> State {
-        let mut dy = State::zeros();
+    pub(super) fn derivatives<const S: usize>(
+        &self,
+        y: &SVector<f64, S>,
+        v: &Eval,
+    ) -> SVector<f64, S> {
+        let mut dy = SVector::<f64, S>::zeros();
         dy[0] = y[1];
         dy[1] = v.alpha[0];
         for (k, c) in self.conns.iter().enumerate() {
             dy[2 + 2 * k] = y[3 + 2 * k];
             dy[3 + 2 * k] = match *c {
-                Conn::Mesh { rb_a, rb_b, .. } => rb_a * v.alpha[k] - rb_b * v.alpha[k + 1],
+                Conn::Mesh { rb_a, rb_b, .. } | Conn::Planetary { rb_a, rb_b, .. } => {
+                    rb_a * v.alpha[k] - rb_b * v.alpha[k + 1]
+                }
                 _ => v.alpha[k + 1] - v.alpha[k],
             };
+        }
+        for ps in &self.planetary {
+            for n in 0..ps.n {
+                let i = ps.state0 + 2 * n;
+                dy[i] = y[i + 1];
+                dy[i + 1] = v.pdd[ps.planet0 + n];
+            }
         }
         if self.motor.is_some() {
             for i in 0..4 {
@@ -181,20 +262,68 @@ impl Train {
         dy
     }
 
-    /// Mesh kinematics of every stage at `(t, y)`.
-    pub(super) fn mesh_kin(&self, t: f64, y: &State) -> [Option<Kin>; MAX_STAGES] {
+    /// The chain connection of each planetary stage, in `self.planetary`'s order.
+    pub(super) fn planetary_conns(&self) -> impl Iterator<Item = usize> + '_ {
+        self.conns
+            .iter()
+            .enumerate()
+            .filter_map(|(k, c)| matches!(c, Conn::Planetary { .. }).then_some(k))
+    }
+
+    /// Kinematics of every mesh at `(t, y)`.
+    pub(super) fn mesh_kin<const S: usize>(
+        &self,
+        t: f64,
+        y: &SVector<f64, S>,
+    ) -> [Option<Kin>; MAX_MESHES] {
         let (phi, w) = self.kinematics(y);
-        let mut out = [None; MAX_STAGES];
+        let mut out = [None; MAX_MESHES];
         for (k, c) in self.conns.iter().enumerate() {
-            if let Conn::Mesh { stage, .. } = *c {
-                out[stage] =
-                    Some(self.meshes[stage].kin(t, phi[k], w[k], y[2 + 2 * k], y[3 + 2 * k]));
+            match *c {
+                Conn::Mesh { stage, .. } => {
+                    out[stage] =
+                        Some(self.meshes[stage].kin(t, phi[k], w[k], y[2 + 2 * k], y[3 + 2 * k]));
+                }
+                Conn::Planetary { p, .. } => {
+                    let ps = &self.planetary[p];
+                    let (ks, kc) = ps.members(k);
+                    let exc = ps.excitations((phi[ks], w[ks]), (phi[kc], w[kc]));
+                    let sig = (ps.sigma(y[2 + 2 * k]), ps.sigma(y[3 + 2 * k]));
+                    for n in 0..ps.n {
+                        let (a, b) = ps.kins(&self.meshes, t, &exc, sig, y, n);
+                        out[ps.sun[n]] = Some(a);
+                        out[ps.ring[n]] = Some(b);
+                    }
+                }
+                _ => {}
             }
         }
         out
     }
 
-    pub(super) fn consistent_mode(&self, prev: Option<&TrainMode>, t: f64, y: &State) -> TrainMode {
+    /// Excitation speed of every mesh (a spur mesh's: its pinion's speed).
+    pub(super) fn mesh_rates(&self, w: &[f64; MAX_BODIES]) -> [f64; MAX_MESHES] {
+        let mut out = [0.0; MAX_MESHES];
+        for (i, d) in self.pinion_dof.iter().enumerate() {
+            out[i] = w[*d];
+        }
+        for (ps, k) in self.planetary.iter().zip(self.planetary_conns()) {
+            let (ks, kc) = ps.members(k);
+            let exc = ps.excitations((0.0, w[ks]), (0.0, w[kc]));
+            for n in 0..ps.n {
+                out[ps.sun[n]] = exc[0].1;
+                out[ps.ring[n]] = exc[1].1;
+            }
+        }
+        out
+    }
+
+    pub(super) fn consistent_mode<const S: usize>(
+        &self,
+        prev: Option<&TrainMode>,
+        t: f64,
+        y: &SVector<f64, S>,
+    ) -> TrainMode {
         let kin = self.mesh_kin(t, y);
         let mut m = prev.copied().unwrap_or(TrainMode {
             mesh: [Mode {
@@ -203,7 +332,7 @@ impl Train {
                 seg: 0,
                 impacts: 0,
                 v_impact: 0.0,
-            }; MAX_STAGES],
+            }; MAX_MESHES],
             load_seg: 0,
         });
         for (i, mesh) in self.meshes.iter().enumerate() {
@@ -214,7 +343,12 @@ impl Train {
         m
     }
 
-    pub(super) fn mode_is_valid(&self, m: &TrainMode, t: f64, y: &State) -> bool {
+    pub(super) fn mode_is_valid<const S: usize>(
+        &self,
+        m: &TrainMode,
+        t: f64,
+        y: &SVector<f64, S>,
+    ) -> bool {
         let kin = self.mesh_kin(t, y);
         let meshes_ok = self
             .meshes
@@ -231,7 +365,11 @@ impl Train {
     /// ([`MeshCoupling::time_scale`] with the reduced mass of its two DOFs), each massless
     /// shaft's period `2 pi sqrt(J_min/c)`, each wave shaft's travel time and `J_min/Z`, each
     /// damper's `J_min/d`, the supply period.
-    pub(super) fn time_scale(&self, t: f64, y: &State) -> (f64, &'static str) {
+    pub(super) fn time_scale<const S: usize>(
+        &self,
+        t: f64,
+        y: &SVector<f64, S>,
+    ) -> (f64, &'static str) {
         let (_, w) = self.kinematics(y);
         let mut best = (f64::INFINITY, "");
         let mut take = |ts: f64, name: &'static str| {
@@ -257,6 +395,25 @@ impl Train {
                     let (ts, var) = self.meshes[stage]
                         .time_scale(m_red, w[k], "w_start", &|m| TABLE[map.vr(m) as usize].name);
                     take(ts, var);
+                }
+                Conn::Planetary { stage, p, .. } => {
+                    let ps = &self.planetary[p];
+                    let (ks, kc) = ps.members(k);
+                    let (m_s, m_r) = ps.effective_masses(self.j_dof[ks], self.j_dof[kc]);
+                    let exc = ps.excitations((0.0, w[ks]), (0.0, w[kc]));
+                    let (sun, ring) = (mesh_map(stage + 1), ring_map(stage + 1));
+                    for n in 0..ps.n {
+                        let (ts, var) =
+                            self.meshes[ps.sun[n]].time_scale(m_s, exc[0].1, "w_start", &|m| {
+                                TABLE[sun.vr(m) as usize].name
+                            });
+                        take(ts, var);
+                        let (ts, var) =
+                            self.meshes[ps.ring[n]].time_scale(m_r, exc[1].1, "w_start", &|m| {
+                                TABLE[ring.vr(m) as usize].name
+                            });
+                        take(ts, var);
+                    }
                 }
                 Conn::Massless { shaft, c, d } => {
                     let j = self.j_dof[k].min(self.j_dof[k + 1]);
@@ -286,7 +443,7 @@ impl Train {
     }
 
     /// Records the waves of every wave shaft on their grids inside `[t0, t1]`.
-    pub(super) fn record(&self, t1: f64, y: &dyn Fn(f64) -> State) {
+    pub(super) fn record<const S: usize>(&self, t1: f64, y: &dyn Fn(f64) -> SVector<f64, S>) {
         let mut lines = self.lines.borrow_mut();
         for (k, c) in self.conns.iter().enumerate() {
             if let Conn::Wave { line, .. } = *c {
@@ -300,11 +457,11 @@ impl Train {
     }
 }
 
-impl System<N> for Train {
+impl<const S: usize> System<S> for Train {
     type Mode = TrainMode;
 
     #[inline]
-    fn rhs(&self, mode: &TrainMode, t: f64, y: &State) -> State {
+    fn rhs(&self, mode: &TrainMode, t: f64, y: &SVector<f64, S>) -> SVector<f64, S> {
         let v = self.eval(mode, t, y);
         self.derivatives(y, &v)
     }
@@ -315,7 +472,7 @@ impl System<N> for Train {
         &self,
         mode: &TrainMode,
         t: f64,
-        y: &State,
+        y: &SVector<f64, S>,
         out: &mut [f64; MAX_INDICATORS],
     ) -> usize {
         let kin = self.mesh_kin(t, y);
@@ -343,12 +500,13 @@ impl System<N> for Train {
 
     /// The meshes' bounds at their pinion speeds (and random-backlash grids) and the wave
     /// shafts' `T_d - 4 dt`.
-    fn step_bound(&self, mode: &TrainMode, t: f64, y: &State) -> f64 {
+    fn step_bound(&self, mode: &TrainMode, t: f64, y: &SVector<f64, S>) -> f64 {
         let (_, w) = self.kinematics(y);
+        let rates = self.mesh_rates(&w);
         let mut b = f64::INFINITY;
         for (i, m) in self.meshes.iter().enumerate() {
             b = b
-                .min(m.step_bound(&mode.mesh[i], w[self.pinion_dof[i]]))
+                .min(m.step_bound(&mode.mesh[i], rates[i]))
                 .min(m.noise_step_bound(t));
         }
         for l in self.lines.borrow().iter() {
@@ -357,11 +515,17 @@ impl System<N> for Train {
         b
     }
 
-    fn on_event(&self, mode: &TrainMode, _fired: usize, t: f64, y: &mut State) -> TrainMode {
+    fn on_event(
+        &self,
+        mode: &TrainMode,
+        _fired: usize,
+        t: f64,
+        y: &mut SVector<f64, S>,
+    ) -> TrainMode {
         self.consistent_mode(Some(mode), t, y)
     }
 
-    fn accepted(&self, _mode: &TrainMode, _t0: f64, t1: f64, y: &dyn Fn(f64) -> State) {
+    fn accepted(&self, _mode: &TrainMode, _t0: f64, t1: f64, y: &dyn Fn(f64) -> SVector<f64, S>) {
         if !self.lines.borrow().is_empty() {
             self.record(t1, y);
         }

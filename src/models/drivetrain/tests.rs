@@ -307,15 +307,21 @@ fn rollback_voids_the_wave_history_after_it() {
     let run = |free_run: bool| {
         let mut d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
         let tc = 0.0123;
-        d.integ.advance(&d.sys, tc, !free_run, 1_000_000).unwrap();
+        d.integ
+            .chain_mut()
+            .advance(&d.sys, tc, !free_run, 1_000_000)
+            .unwrap();
         if free_run {
-            assert!(d.integ.t > tc);
+            assert!(d.integ.chain().t > tc);
         }
         // A new motor torque from tc on: the waves recorded past tc are void.
         d.sys.inputs[0].value = 5000.0;
-        d.integ.rollback(&d.sys, tc);
-        d.integ.advance(&d.sys, 0.03, true, 1_000_000).unwrap();
-        (d.integ.y, d.integ.atol)
+        d.integ.chain_mut().rollback(&d.sys, tc);
+        d.integ
+            .chain_mut()
+            .advance(&d.sys, 0.03, true, 1_000_000)
+            .unwrap();
+        (d.integ.chain().y, d.integ.chain().atol)
     };
     let ((a, atol), (b, _)) = (run(false), run(true));
     // The solvers' step sequences differ after tc, so the states agree to the tolerance.

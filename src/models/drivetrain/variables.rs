@@ -62,7 +62,110 @@ pub mod vr {
     pub const LOAD_TAU_LINE: u32 = PORTS + 9;
     /// `startInEquilibrium`, appended so that the value references above stay as they were.
     pub const START_EQ: u32 = PORTS + 10;
-    pub const COUNT: u32 = PORTS + 11;
+    /// Planetary stage rows of stage `i` at `PLANETARY + PLANETARY_ROWS (i-1)` (appended):
+    /// `type, N, input, z_r, J_s, J_c, J_p, m_p`, then the ring mesh block.
+    pub const PLANETARY: u32 = PORTS + 11;
+    /// Planetary outputs of stage `i` at `PL_OUT + PL_OUTS (i-1)`: `sunMesh.force[1..8]`,
+    /// `ringMesh.force[1..8]`, `loadSharing[1..8]`.
+    pub const PL_OUT: u32 = PLANETARY + PLANETARY_ROWS * MAX_STAGES as u32;
+    pub const COUNT: u32 = PL_OUT + PL_OUTS * MAX_STAGES as u32;
+}
+
+/// Planetary rows per stage before the ring mesh block.
+pub const PL_PARAMS: u32 = 8;
+/// Planetary rows per stage.
+pub const PLANETARY_ROWS: u32 = PL_PARAMS + crate::models::planetary::block::RING_BLOCK_ROWS;
+/// Planetary output rows per stage.
+pub const PL_OUTS: u32 = 3 * crate::models::planetary_stage::MAX_PLANETS as u32;
+
+/// First planetary row of stage `i` (1-based): `stage[i].type`.
+pub const fn planetary_base(i: usize) -> u32 {
+    vr::PLANETARY + PLANETARY_ROWS * (i as u32 - 1)
+}
+/// Planetary output `q` (0 sun-mesh force, 1 ring-mesh force, 2 load sharing) of planet `n`
+/// (0-based) of stage `i` (1-based).
+pub const fn pl_out(i: usize, q: u32, n: usize) -> u32 {
+    vr::PL_OUT
+        + PL_OUTS * (i as u32 - 1)
+        + q * crate::models::planetary_stage::MAX_PLANETS as u32
+        + n as u32
+}
+
+/// The rows stage `i`'s ring mesh shares with the stage (`z_a` the planet's `stage[i].z_b`,
+/// `z_b` `stage[i].z_r`, the geometry rows of the stage's own mesh block) and the one it has
+/// not (no ISO 6336 option for the internal mesh).
+const fn ring_shared(i: usize) -> [(u32, u32); 6] {
+    let m = mesh_map(i);
+    [
+        (mv::Z_A, m.vr(mv::Z_B)),
+        (mv::Z_B, planetary_base(i) + 3),
+        (mv::MODULE, m.vr(mv::MODULE)),
+        (mv::PRESSURE_ANGLE, m.vr(mv::PRESSURE_ANGLE)),
+        (mv::HELIX_ANGLE, m.vr(mv::HELIX_ANGLE)),
+        (mv::FROM_GEOMETRY, crate::models::mesh::NO_ROW),
+    ]
+}
+static RING_SHARED: [[(u32, u32); 6]; MAX_STAGES] = [
+    ring_shared(1),
+    ring_shared(2),
+    ring_shared(3),
+    ring_shared(4),
+    ring_shared(5),
+    ring_shared(6),
+    ring_shared(7),
+    ring_shared(8),
+];
+
+/// Ring mesh rows of stage `i` (1-based).
+pub(super) fn ring_map(i: usize) -> VrMap {
+    crate::models::planetary::block_map(planetary_base(i) + PL_PARAMS, true, &RING_SHARED[i - 1])
+}
+
+pub(super) const STAGE_TYPES: &[(i32, &str)] = &[
+    (1, "spur stage: pinion, wheel and one mesh"),
+    (
+        2,
+        "planetary stage, ring held: sun, carrier and N planets (the stage's mesh block is the sun mesh's)",
+    ),
+];
+pub(super) const PL_INPUTS: &[(i32, &str)] = &[
+    (1, "sun in (the motor side), carrier out: a reduction"),
+    (
+        2,
+        "carrier in (the motor side), sun out: a speed-up (wind turbine)",
+    ),
+];
+
+/// The planetary rows of stage prefix `$p` (before its ring block).
+macro_rules! planetary_rows {
+    ($p:literal) => {{
+        use crate::models::ranges::*;
+        use crate::models::table::{choice, parameter, within};
+        use Kind::*;
+        [
+            choice(concat!($p, "type"), 1, STAGE_TYPES, "stage kind"),
+            within(PLANETS, parameter(concat!($p, "N"), Integer, 3.0, "", "planetary stage: number of planets, equally spaced, 1..8 (at most 8 in all the stages)")),
+            choice(concat!($p, "input"), 1, PL_INPUTS, "planetary stage: the member on the motor side"),
+            within(TEETH, parameter(concat!($p, "z_r"), Integer, 81.0, "", "planetary stage: ring teeth (internal; z_r = z_a + 2 z_b, the stage's z_a the sun's and z_b the planets' teeth)")),
+            within(INERTIA, parameter(concat!($p, "J_s"), Real, 3.64e-4, "kg.m2", "planetary stage: sun inertia")),
+            within(INERTIA, parameter(concat!($p, "J_c"), Real, 5.0e-2, "kg.m2", "planetary stage: carrier inertia without the planets (their masses N m_p r_c^2 are added)")),
+            within(INERTIA, parameter(concat!($p, "J_p"), Real, 1.52e-3, "kg.m2", "planetary stage: inertia of one planet about its own axis")),
+            within(MASS, parameter(concat!($p, "m_p"), Real, 1.5, "kg", "planetary stage: planet mass (in the carrier inertia at the planet-centre radius)")),
+        ]
+    }};
+}
+
+macro_rules! planetary_outputs {
+    ($p:literal) => {{
+        const fn row(name: &'static str, unit: &'static str, d: &'static str) -> Variable {
+            table::output(name, Kind::Real, unit, d, &[])
+        }
+        table::join::<{ PL_OUTS as usize }>(&[
+            &crate::indexed!(prefix $p, row, "sunMesh.force", [1 2 3 4 5 6 7 8], |j| ("N"), "planetary stage: sun-planet mesh force of planet"),
+            &crate::indexed!(prefix $p, row, "ringMesh.force", [1 2 3 4 5 6 7 8], |j| ("N"), "planetary stage: ring-planet mesh force of planet"),
+            &crate::indexed!(prefix $p, row, "loadSharing", [1 2 3 4 5 6 7 8], |j| ("1"), "planetary stage: load-sharing factor N F_sn/sum(F_s) (1 if no force) of planet"),
+        ])
+    }};
 }
 
 /// First row of stage `i` (1-based).
@@ -377,8 +480,33 @@ pub(super) static TABLE: [Variable; vr::COUNT as usize] = {
             Boolean,
             0.0,
             "",
-            "start in the quasi-static state under the start torques (motor, load law and both flanges at t0): every shaft twisted and every mesh deflected on its loaded flank (x = F/k(phase0) + b sign F, teeth following the TE), the drive accelerating as one rigid body if the torques do not balance; false: the w_start state",
+            "start in the quasi-static state under the start torques (motor, load law and both flanges at t0): every shaft twisted and every mesh deflected on its loaded flank (x = F/k(phase0) + b sign F, teeth following the TE; planetary stages with their load sharing), the drive accelerating as one rigid body if the torques do not balance; false: the w_start state",
         )],
+        // Appended: planetary stages.
+        &planetary_rows!("stage[1]."),
+        &crate::planetary_mesh_block!(ring "stage[1].ringMesh."),
+        &planetary_rows!("stage[2]."),
+        &crate::planetary_mesh_block!(ring "stage[2].ringMesh."),
+        &planetary_rows!("stage[3]."),
+        &crate::planetary_mesh_block!(ring "stage[3].ringMesh."),
+        &planetary_rows!("stage[4]."),
+        &crate::planetary_mesh_block!(ring "stage[4].ringMesh."),
+        &planetary_rows!("stage[5]."),
+        &crate::planetary_mesh_block!(ring "stage[5].ringMesh."),
+        &planetary_rows!("stage[6]."),
+        &crate::planetary_mesh_block!(ring "stage[6].ringMesh."),
+        &planetary_rows!("stage[7]."),
+        &crate::planetary_mesh_block!(ring "stage[7].ringMesh."),
+        &planetary_rows!("stage[8]."),
+        &crate::planetary_mesh_block!(ring "stage[8].ringMesh."),
+        &planetary_outputs!("stage[1]."),
+        &planetary_outputs!("stage[2]."),
+        &planetary_outputs!("stage[3]."),
+        &planetary_outputs!("stage[4]."),
+        &planetary_outputs!("stage[5]."),
+        &planetary_outputs!("stage[6]."),
+        &planetary_outputs!("stage[7]."),
+        &planetary_outputs!("stage[8]."),
     ]);
     t = set_choices(t, vr::LOAD, LOAD_LAWS);
     let mut j = 1;

@@ -737,6 +737,19 @@ impl MeshCoupling {
         (x_eq + e, de * th_dot)
     }
 
+    /// The static mesh law at the excitation state `(t0, phi_a, w_a)`: stiffness
+    /// `k(phase0)` \[N/m\], half gap `b` \[m\], transmission error `e` \[m\] and its rate
+    /// `e'` \[m/s\] (so `delta = F/k + b sign F + e` under a static force `F`, as in
+    /// [`MeshCoupling::equilibrium`]).
+    pub fn static_law(&self, t0: f64, phi_a: f64, w_a: f64) -> (f64, f64, f64, f64) {
+        let phase = self.phase(t0, phi_a, w_a);
+        let k0 = self.stiffness.at(phase);
+        let (th, th_dot) = self.theta(t0, phi_a, w_a);
+        let b = self.half_gap(t0, th, th_dot).0;
+        let (e, de) = self.te.eval(th);
+        (k0, b, e, de * th_dot)
+    }
+
     /// Length scale of the deflection error control \[m\]: `max(sum |TE|, |F_s|/k, 1 um)`.
     pub fn length_scale(&self, f_s: f64) -> f64 {
         self.te

@@ -4,15 +4,12 @@
 use super::set::*;
 use super::system::*;
 use super::*;
-use crate::physics::planetary::{ring_planet_phases, sun_planet_phases};
-use std::f64::consts::{PI, TAU};
+use crate::models::planetary::{self as shared, Names};
+use std::f64::consts::TAU;
 
 fn name(v: u32) -> &'static str {
     TABLE[v as usize].name
 }
-
-/// Tolerance of "an integer" for tooth counts times angles given in radians.
-const WHOLE: f64 = 1e-9;
 
 /// An integer-valued parameter within `[lo, hi]`.
 fn integer(values: &[f64], v: u32, lo: f64, hi: f64) -> Result<f64, ModelError> {
@@ -37,157 +34,6 @@ fn planet_angles(values: &[f64], n: usize) -> Result<Vec<f64>, ModelError> {
     }
     let a0 = a[0];
     Ok(a.iter().map(|x| (x - a0).rem_euclid(TAU)).collect())
-}
-
-/// Why the planets cannot be mounted, naming the variable: `(z_s + z_r) psi_n/(2 pi)`
-/// (single planets) or `(z_r - z_s) psi_n/(2 pi)` (double planets) must be an integer for
-/// every planet.
-fn check_assembly(
-    values: &[f64],
-    z: [f64; 4],
-    double: bool,
-    angles: &[f64],
-) -> Result<(), ModelError> {
-    let [z_s, _, _, z_r] = z;
-    let count = if double { z_r - z_s } else { z_s + z_r };
-    let equal = params::param(values, vr::EQUALLY_SPACED) != 0.0;
-    let rule = if double { "z_r - z_s" } else { "z_s + z_r" };
-    for (i, psi) in angles.iter().enumerate().skip(1) {
-        let teeth = count * psi / TAU;
-        if (teeth - teeth.round()).abs() > WHOLE * count.max(1.0) {
-            return Err(if equal {
-                ModelError::var(
-                    "N",
-                    format!("{} equally spaced planets cannot be assembled: ({rule})/N = {count}/{} is not an integer", angles.len(), angles.len()),
-                )
-            } else {
-                ModelError::var(
-                    &format!("planet.angle[{}]", i + 1),
-                    format!("planet {} at {psi} rad from planet 1 cannot be assembled: ({rule}) psi/(2 pi) = {teeth} is not an integer", i + 1),
-                )
-            });
-        }
-    }
-    Ok(())
-}
-
-/// The geometry: base radii, planet-centre radii, the angle from planet 1 to planet 2 of a
-/// pair, and the transverse pressure angle. Refuses tooth numbers that do not fit
-/// (`z_r = z_s + 2 z_p` for single planets; a triangle of centre distances for double ones).
-fn geometry(
-    values: &[f64],
-    z: [f64; 4],
-    double: bool,
-) -> Result<([f64; 4], [f64; 2], f64, f64), ModelError> {
-    let m_n = params::positive(&TABLE, values, vr::MODULE)?;
-    let alpha_n = params::finite(&TABLE, values, vr::PRESSURE_ANGLE)?;
-    if !(alpha_n > 0.0 && alpha_n < 0.5 * PI) {
-        return Err(ModelError::var(
-            "pressureAngle",
-            format!("must be in (0, pi/2), got {alpha_n}"),
-        ));
-    }
-    let beta = params::finite(&TABLE, values, vr::HELIX_ANGLE)?;
-    if beta.abs() >= 0.5 * PI * 0.99 {
-        return Err(ModelError::var(
-            "helixAngle",
-            format!("must be in (-0.99 pi/2, 0.99 pi/2), got {beta}"),
-        ));
-    }
-    let alpha_t = (alpha_n.tan() / beta.cos()).atan();
-    let m_t = m_n / beta.cos();
-    let [z_s, z_p1, z_p2, z_r] = z;
-    let rb = z.map(|zi| base_radius(m_n, zi, alpha_n, beta));
-    let r_c1 = m_t * (z_s + z_p1) / 2.0;
-    if !double {
-        if z_r != z_s + 2.0 * z_p1 {
-            return Err(ModelError::var(
-                "z_r",
-                format!("ring teeth z_r = {z_r} must equal z_s + 2 z_p = {} (sun {z_s}, planets {z_p1}): otherwise the planets cannot mesh with both", z_s + 2.0 * z_p1),
-            ));
-        }
-        return Ok((rb, [r_c1, r_c1], 0.0, alpha_t));
-    }
-    let r_c2 = m_t * (z_r - z_p2) / 2.0;
-    let d12 = m_t * (z_p1 + z_p2) / 2.0;
-    if !(r_c2 > 0.0 && d12 < r_c1 + r_c2 && d12 > (r_c2 - r_c1).abs()) {
-        return Err(ModelError::var(
-            "z_p2",
-            format!("double planets of {z_p1} and {z_p2} teeth between a sun of {z_s} and a ring of {z_r} teeth do not close a triangle of centre distances (planet 1 at {r_c1} m, planet 2 at {r_c2} m from the centre, {d12} m apart)"),
-        ));
-    }
-    let cos_b = (r_c1 * r_c1 + r_c2 * r_c2 - d12 * d12) / (2.0 * r_c1 * r_c2);
-    Ok((rb, [r_c1, r_c2], cos_b.clamp(-1.0, 1.0).acos(), alpha_t))
-}
-
-/// Refuses planets whose tip circles (addendum one module) overlap: every two planets but the
-/// two of a pair must be farther apart than the sum of their tip radii.
-fn check_clearance(values: &[f64], set: &Set, m_n: f64) -> Result<(), ModelError> {
-    let m_t = m_n / (params::param(values, vr::HELIX_ANGLE)).cos();
-    let mut centres = Vec::new();
-    for (i, psi) in set.angles.iter().enumerate() {
-        let tip = m_t * set.z[1] / 2.0 + m_n;
-        centres.push((i, set.r_c[0] * psi.cos(), set.r_c[0] * psi.sin(), tip));
-        if set.double {
-            let a = psi + set.pair_angle;
-            centres.push((
-                i,
-                set.r_c[1] * a.cos(),
-                set.r_c[1] * a.sin(),
-                m_t * set.z[2] / 2.0 + m_n,
-            ));
-        }
-    }
-    for (a, &(i, xa, ya, ra)) in centres.iter().enumerate() {
-        for &(j, xb, yb, rb) in &centres[a + 1..] {
-            if i == j {
-                continue;
-            }
-            let d = (xa - xb).hypot(ya - yb);
-            if d < ra + rb {
-                let var = if params::param(values, vr::EQUALLY_SPACED) != 0.0 {
-                    "N".to_string()
-                } else {
-                    format!("planet.angle[{}]", j + 1)
-                };
-                return Err(ModelError::var(
-                    &var,
-                    format!("planets {} and {} collide: their centres are {d:.6} m apart, less than the sum of their tip radii {:.6} m", i + 1, j + 1, ra + rb),
-                ));
-            }
-        }
-    }
-    Ok(())
-}
-
-/// The phase lag \[mesh cycles\] of the outgoing mesh of an idler planet behind its incoming
-/// one, the two contacts `dtheta` apart around it in its sense of rotation: opposite flanks of
-/// its teeth, half a base pitch apart at the pitch circle (standard teeth), so
-/// `frac(z dtheta/(2 pi) - 1/2)` between the passages of the two pitch points. For a single
-/// planet (`dtheta = pi`) it is 0 for an odd and 1/2 for an even tooth number: the
-/// sun-against-ring phase of Parker and Lin (2004) for standard gears.
-pub fn idler_lag(z: f64, dtheta: f64) -> f64 {
-    (z * dtheta / TAU - 0.5).rem_euclid(1.0)
-}
-
-/// Lags \[mesh cycles\] of planet 1's planet mesh and ring mesh behind its sun mesh.
-fn pair_lags(set: &Set) -> (f64, f64) {
-    if !set.double {
-        return (0.0, idler_lag(set.z[1], PI));
-    }
-    // Carrier frame: sun centre at the origin, planet 1 at (r_c1, 0), planet 2 at angle
-    // pair_angle. Planet 1 turns against the sun (clockwise for a counterclockwise sun):
-    // from its sun contact (towards the origin) to its planet-2 contact, clockwise.
-    let (r1, r2, b) = (set.r_c[0], set.r_c[1], set.pair_angle);
-    let (x2, y2) = (r2 * b.cos(), r2 * b.sin());
-    let to_p2 = y2.atan2(x2 - r1);
-    let d1 = (PI - to_p2).rem_euclid(TAU);
-    // Planet 2 turns with the sun: counterclockwise from its planet-1 contact to its ring
-    // contact (radially outwards).
-    let to_p1 = (-y2).atan2(r1 - x2);
-    let d2 = (b - to_p1).rem_euclid(TAU);
-    let g1 = idler_lag(set.z[1], d1);
-    (g1, (g1 + idler_lag(set.z[2], d2)).rem_euclid(1.0))
 }
 
 /// The set, its meshes and ports from the parameters.
@@ -237,9 +83,23 @@ pub(super) fn planetary(
     if !double {
         z[2] = z[1];
     }
-    let (rb, r_c, pair_angle, alpha_t) = geometry(values, z, double)?;
+    let angle = |i: usize| format!("planet.angle[{i}]");
+    let names = Names {
+        pressure_angle: name(vr::PRESSURE_ANGLE),
+        helix_angle: name(vr::HELIX_ANGLE),
+        z_r: name(vr::Z_R),
+        z_p2: name(vr::Z_P2),
+        n: name(vr::N),
+        angle: &angle,
+    };
+    let m_n = params::positive(&TABLE, values, vr::MODULE)?;
+    let alpha_n = params::finite(&TABLE, values, vr::PRESSURE_ANGLE)?;
+    let beta = params::finite(&TABLE, values, vr::HELIX_ANGLE)?;
+    let g = shared::geometry(m_n, alpha_n, beta, z, double, &names)?;
+    let (rb, r_c, pair_angle, alpha_t) = (g.rb, g.r_c, g.pair_angle, g.alpha_t);
     let angles = planet_angles(values, n)?;
-    check_assembly(values, z, double, &angles)?;
+    let equal = params::param(values, vr::EQUALLY_SPACED) != 0.0;
+    shared::check_assembly(z, double, &angles, equal, &names)?;
     let mut errors = vec![0.0; MAX_PLANETS];
     for (i, e) in errors.iter_mut().enumerate().take(n) {
         *e = params::finite(&TABLE, values, vr::ERROR + i as u32)?;
@@ -256,8 +116,8 @@ pub(super) fn planetary(
     let set = Set::new(
         n, double, held, z, rb, r_c, alpha_t, angles, pair_angle, errors, inertias, masses,
     )?;
-    check_clearance(values, &set, params::param(values, vr::MODULE))?;
-    let meshes = mesh_laws(values, strings, resources, &set)?;
+    shared::check_clearance(&g, z, double, &set.angles, m_n, beta, equal, &names)?;
+    let meshes = mesh_laws(values, strings, resources, &set, &g)?;
     let ports = [
         Port::from_params(&TABLE, values, vr::port(0), 0, 3)?,
         Port::from_params(&TABLE, values, vr::port(1), 1, 6)?,
@@ -314,11 +174,9 @@ fn mesh_laws(
     strings: &[String],
     resources: Option<&std::path::Path>,
     set: &Set,
+    g: &shared::Geometry,
 ) -> Result<Vec<MeshCoupling>, ModelError> {
     let kinds = if set.double { 3 } else { 2 };
-    let gamma_s = sun_planet_phases(set.z[0] as u32, &set.angles);
-    let gamma_r = ring_planet_phases(set.z[3] as u32, &set.angles);
-    let (lag_p, lag_r) = pair_lags(set);
     let mut local = values.to_vec();
     let mut out = Vec::with_capacity(SLOTS);
     for k in 0..3 {
@@ -333,6 +191,17 @@ fn mesh_laws(
             })
         };
         let base = params(values)?;
+        let z_a = [0, 1, 2].map(|j| {
+            MeshParams {
+                values,
+                strings,
+                resources,
+                table: &TABLE,
+                map: mesh_map(j, set.double),
+            }
+            .get(mv::Z_A)
+        });
+        let shifts = shared::theta_shifts(g, set.z, set.double, &set.angles, z_a);
         let seed = map.vr(mv::NOISE_SEED) as usize;
         for p in 0..MAX_PLANETS {
             if k >= kinds || p >= set.n {
@@ -341,11 +210,7 @@ fn mesh_laws(
             }
             local[seed] = values[seed] + p as f64;
             let mut law = params(&local)?;
-            law.theta_shift = match k {
-                SUN => set.angles[p],
-                RING => TAU * (gamma_r[p] + lag_r) / law.z_a,
-                _ => TAU * (gamma_s[p] + lag_p) / law.z_a,
-            };
+            law.theta_shift = shifts[k].get(p).copied().unwrap_or(0.0);
             out.push(law);
         }
         local[seed] = values[seed];

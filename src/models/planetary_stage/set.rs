@@ -78,12 +78,7 @@ pub struct Set {
     pub active: [bool; NZ],
 }
 
-/// Base radius \[m\] of `z` teeth of normal module `m_n`, helix angle `beta`, pressure angle
-/// `alpha_n`: `m_n z cos(alpha_t)/(2 cos(beta))`, `tan(alpha_t) = tan(alpha_n)/cos(beta)`.
-pub fn base_radius(m_n: f64, z: f64, alpha_n: f64, beta: f64) -> f64 {
-    let alpha_t = (alpha_n.tan() / beta.cos()).atan();
-    m_n / beta.cos() * z * alpha_t.cos() / 2.0
-}
+pub use crate::models::planetary::base_radius;
 
 impl Set {
     pub fn nz_active(&self) -> usize {

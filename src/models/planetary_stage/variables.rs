@@ -1,6 +1,6 @@
 //! PlanetaryStage's variable table: value references, defaults and the rows.
 use super::*;
-use crate::models::mesh::{mv, without_rows, VrMap};
+use crate::models::mesh::{mv, VrMap};
 
 /// Most planets.
 pub const MAX_PLANETS: usize = 8;
@@ -76,32 +76,7 @@ pub mod vr {
     pub const COUNT: u32 = MESH + 2 * super::BLOCK_ROWS + super::RING_BLOCK_ROWS;
 }
 
-/// Mesh rows the set holds once for all its meshes (tooth numbers, module, pressure and
-/// helix angle), left out of each mesh block.
-const SHARED_ROWS: [u32; 5] = [
-    mv::Z_A,
-    mv::Z_B,
-    mv::MODULE,
-    mv::PRESSURE_ANGLE,
-    mv::HELIX_ANGLE,
-];
-const A_ROWS: usize = mv::A_LEN as usize - 2;
-const B_ROWS: usize = (mv::AB_LEN - mv::A_LEN) as usize;
-const C_ROWS: usize = (mv::D_START - mv::AB_LEN) as usize - 3;
-const D_ROWS: usize = mv::D_LEN as usize;
-/// Rows of one mesh block.
-pub const BLOCK_ROWS: u32 = (A_ROWS + B_ROWS + C_ROWS + D_ROWS) as u32;
-/// The ring mesh's block has no `mesh.stiffnessFromGeometry` (the ISO 6336 model of this
-/// library is for external gears).
-pub const RING_BLOCK_ROWS: u32 = BLOCK_ROWS - 1;
-const RING_DROP: [u32; 6] = [
-    mv::Z_A,
-    mv::Z_B,
-    mv::MODULE,
-    mv::PRESSURE_ANGLE,
-    mv::HELIX_ANGLE,
-    mv::FROM_GEOMETRY,
-];
+pub use crate::models::planetary::block::{BLOCK_ROWS, RING_BLOCK_ROWS};
 
 /// Mesh kinds: the sun–planet, ring–planet and planet–planet meshes.
 pub const SUN: usize = 0;
@@ -154,44 +129,12 @@ pub const fn mesh_map(k: usize, double: bool) -> VrMap {
         RING => vr::MESH + BLOCK_ROWS,
         _ => vr::MESH + BLOCK_ROWS + RING_BLOCK_ROWS,
     };
-    // z_a, z_b are shared: VrMap::vr subtracts them from the rows after them.
-    let a = base;
-    let b = base + A_ROWS as u32;
-    let c = b + B_ROWS as u32;
-    let c_rows = if k == RING { C_ROWS - 1 } else { C_ROWS };
-    let d = c + c_rows as u32;
-    VrMap {
-        a,
-        b,
-        c,
-        d: Some(d),
-        shared: if k == RING && double {
-            shared(3)
-        } else {
-            shared(k)
-        },
-    }
-}
-
-/// The rows of one mesh block with prefix `$p`: the mesh rows without the shared ones.
-macro_rules! mesh_block {
-    ($p:literal) => {{
-        const A: [Variable; A_ROWS] = without_rows(crate::mesh_rows_a!($p), 0, &SHARED_ROWS);
-        const B: [Variable; B_ROWS] = crate::mesh_rows_b!($p);
-        const C: [Variable; C_ROWS] =
-            without_rows(crate::mesh_rows_c!($p), mv::AB_LEN, &SHARED_ROWS);
-        const D: [Variable; D_ROWS] = crate::mesh_rows_d!($p);
-        table::join::<{ BLOCK_ROWS as usize }>(&[&A, &B, &C, &D])
-    }};
-    // The ring mesh's block: also without the ISO 6336 option.
-    (ring $p:literal) => {{
-        const A: [Variable; A_ROWS] = without_rows(crate::mesh_rows_a!($p), 0, &RING_DROP);
-        const B: [Variable; B_ROWS] = crate::mesh_rows_b!($p);
-        const C: [Variable; C_ROWS - 1] =
-            without_rows(crate::mesh_rows_c!($p), mv::AB_LEN, &RING_DROP);
-        const D: [Variable; D_ROWS] = crate::mesh_rows_d!($p);
-        table::join::<{ RING_BLOCK_ROWS as usize }>(&[&A, &B, &C, &D])
-    }};
+    let shared = if k == RING && double {
+        shared(3)
+    } else {
+        shared(k)
+    };
+    crate::models::planetary::block_map(base, k == RING, shared)
 }
 
 /// Defaults: a set of module 3 mm, 20 deg, z_s = 21, z_p = 30, z_r = 81 (N = 3 equally
@@ -512,9 +455,9 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
         &ANGLES,
         &ERRORS,
         &SOLVER,
-        &mesh_block!("sunMesh."),
-        &mesh_block!(ring "ringMesh."),
-        &mesh_block!("planetMesh."),
+        &crate::planetary_mesh_block!("sunMesh."),
+        &crate::planetary_mesh_block!(ring "ringMesh."),
+        &crate::planetary_mesh_block!("planetMesh."),
     ]);
     // The transmission error at mesh order by default: order j*z_a per revolution of the
     // block's pinion (sun 21, planet 30, planet 1 30), as GearStage's 14 is its pinion's.
