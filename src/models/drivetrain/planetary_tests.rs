@@ -378,3 +378,56 @@ fn default_drive_keeps_the_chain_integrator() {
         "stage[8].loadSharing[8]"
     );
 }
+
+/// The natural frequencies of a planetary stage on rigid shafts include the planets: equal to
+/// an eigen-solution of the mass and stiffness matrices written here in absolute angles
+/// `[phi_s, phi_c, phi_1..3]` from the mesh deflections of [`Reference`] (mean stiffness),
+/// to 1e-9.
+#[test]
+fn planetary_natural_frequencies_include_the_planets() {
+    let (k, k1) = (5e8, 5e7);
+    let v = planetary_drive(1.0, k, k1, 1e-4, 2000.0);
+    let u = inputs_with(0.0, 0.0);
+    let d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
+    let (rbs, rbp, rbr, r_c) = radii();
+    let n = N_PL;
+    let dim = 2 + n;
+    let mut m = nalgebra::DMatrix::<f64>::zeros(dim, dim);
+    m[(0, 0)] = J_S + J_MOTOR;
+    m[(1, 1)] = J_C + n as f64 * M_P * r_c * r_c + J_LOAD;
+    for i in 0..n {
+        m[(2 + i, 2 + i)] = J_P;
+    }
+    let mut kk = nalgebra::DMatrix::<f64>::zeros(dim, dim);
+    for i in 0..n {
+        let mut gs = nalgebra::DVector::<f64>::zeros(dim);
+        gs[0] = rbs;
+        gs[1] = -rbs - rbp;
+        gs[2 + i] = rbp;
+        let mut gr = nalgebra::DVector::<f64>::zeros(dim);
+        gr[1] = -rbr + rbp;
+        gr[2 + i] = -rbp;
+        kk += &gs * gs.transpose() * k + &gr * gr.transpose() * k;
+    }
+    let mut s = m.clone();
+    for i in 0..dim {
+        s[(i, i)] = 1.0 / m[(i, i)].sqrt();
+    }
+    let a = &s * kk * &s;
+    let mut w2: Vec<f64> = nalgebra::SymmetricEigen::new(a)
+        .eigenvalues
+        .iter()
+        .copied()
+        .collect();
+    w2.sort_by(f64::total_cmp);
+    let f: Vec<f64> = w2[1..]
+        .iter()
+        .map(|x| x.max(0.0).sqrt() / (2.0 * PI))
+        .collect();
+    assert_eq!(f.len(), 4);
+    for (i, fi) in f.iter().enumerate() {
+        let got = d.output(vr::NAT_FREQ + i as u32, &u);
+        assert!((got - fi).abs() <= 1e-9 * fi, "f{}: {got} vs {fi}", i + 1);
+    }
+    assert_eq!(d.output(vr::NAT_FREQ + 4, &u), 0.0);
+}
