@@ -17,6 +17,11 @@
 //!   output; steps are bounded by the shortest travel time, events are located as ever.
 //! * Load: a load law ([`crate::physics::load_law`], `load.law` 1..4) or none (`0`), plus
 //!   the input `load.tau`.
+//! * Planetary stages (`stage[i].type = 2`, [`planetary`]): the ring held, sun and carrier
+//!   the stage's input and output members in the chain (either way round), `N` equally spaced
+//!   single planets whose sun-mesh deflections `delta_sn` are states after the chain's (a
+//!   drive with one integrates `NW` states; without, the `N` of before); geometry, phasing
+//!   and mesh laws from the code PlanetaryStage uses ([`crate::models::planetary`]).
 //!
 //! States: the bodies joined by rigid shafts are one degree of freedom (DOF); DOF 0 (the
 //! motor rotor) has its absolute angle and speed `[phi_0, w_0]`, each further DOF the
@@ -191,7 +196,7 @@ impl Model for Drivetrain {
     const NAME: &'static str = "Drivetrain";
     const GUID: &'static str = "{7d4e2b19-6a3c-4f8e-9b1d-2c5a8e0f3b05}";
     const DESCRIPTION: &'static str =
-        "Monolithic drive train: dq induction motor, n gear stages with the GearStage mesh, rigid, massless or wave-method shafts, driven machine";
+        "Monolithic drive train: dq induction motor, n spur or planetary gear stages with the GearStage mesh, rigid, massless or wave-method shafts, driven machine";
 
     fn variables() -> &'static [Variable] {
         &TABLE
