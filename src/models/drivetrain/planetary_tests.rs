@@ -431,3 +431,125 @@ fn planetary_natural_frequencies_include_the_planets() {
     }
     assert_eq!(d.output(vr::NAT_FREQ + 4, &u), 0.0);
 }
+
+/// Started in the static state under unbalanced torques, the drive accelerates as one rigid
+/// body and every deflection stays at its start value (constant stiffness) to 1e-9 of the
+/// static deflection: the planets' own inertia makes their ring-mesh forces exceed their
+/// sun-mesh forces by `J_p a_n/r_p`. Carrier in (the speed-up) and sun in.
+#[test]
+fn accelerating_static_start_is_the_uniformly_accelerated_motion() {
+    for input in [2.0, 1.0] {
+        let mut v = planetary_drive(input, 5e8, 0.0, 1e-4, 2000.0);
+        set(&mut v, "startInEquilibrium", 1.0);
+        set(&mut v, "w_start", 20.0);
+        let u = inputs_with(200.0, -5.0);
+        let mut d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
+        let y0 = d.integ.y();
+        let ps = d.sys.planetary[0].clone();
+        let idx: Vec<usize> = std::iter::once(2)
+            .chain((0..ps.n).map(|n| ps.state0 + 2 * n))
+            .collect();
+        let scale = idx.iter().map(|&i| y0[i].abs()).fold(0.0, f64::max);
+        let a0 = d.output(vr::MOTOR_A, &u);
+        assert!(a0 > 1.0, "{a0}");
+        let (_, rbp, _, _) = radii();
+        let (mut dev, h) = (0.0f64, 1e-3);
+        for k in 0..30 {
+            d.do_step(&u, k as f64 * h, h).unwrap();
+            let y = d.integ.y();
+            for &i in &idx {
+                dev = dev.max((y[i] - y0[i]).abs());
+            }
+        }
+        // The planets' inertia torque: F_r - F_s = J_p a_n/r_p, a_n the planets' acceleration
+        // in the rigid motion.
+        let (rbs, _, rbr, _) = radii();
+        let a_m = d.output(vr::MOTOR_A, &u);
+        let (a_s, a_c) = if input == 1.0 {
+            (a_m, a_m * rbs / (rbs + rbr))
+        } else {
+            (a_m * (rbs + rbr) / rbs, a_m)
+        };
+        let a_n = a_c - rbs / rbp * (a_s - a_c);
+        let (fs, fr) = (d.output(pl_out(1, 0, 0), &u), d.output(pl_out(1, 1, 0), &u));
+        let want = J_P * a_n / rbp;
+        eprintln!(
+            "input {input}: a0 {a0:.4} rad/s2, deviation {dev:e} of {scale:e}, F_r - F_s = {} (J_p a_n/r_p = {want})",
+            fr - fs
+        );
+        assert!(dev <= 1e-9 * scale, "{dev} vs {scale}");
+        assert!(
+            ((fr - fs) - want).abs() <= 1e-6 * want.abs(),
+            "{} vs {want}",
+            fr - fs
+        );
+        assert!((d.output(vr::MOTOR_A, &u) - a0).abs() <= 1e-9 * a0);
+    }
+}
+
+/// An FMU state of a drive with a planetary stage (its wider integrator) restores and goes on
+/// bit for bit.
+#[test]
+fn planetary_state_round_trip_continues_bit_for_bit() {
+    let mut v = planetary_drive(2.0, 5e8, 5e7, 1e-4, 2000.0);
+    set(&mut v, "w_start", 10.0);
+    let u = inputs_with(60.0, -3.0);
+    let mut a = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
+    let h = 1e-3;
+    for k in 0..10 {
+        a.do_step(&u, k as f64 * h, h).unwrap();
+    }
+    let bytes = postcard::to_allocvec(&a).unwrap();
+    let saved: Drivetrain = postcard::from_bytes(&bytes).unwrap();
+    let fresh = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
+    let mut b = saved.restored(fresh, &u).unwrap();
+    let outs: Vec<u32> = (0..vr::COUNT)
+        .filter(|&r| {
+            TABLE[r as usize].causality == crate::models::Causality::Output
+                && TABLE[r as usize].kind == crate::models::Kind::Real
+        })
+        .collect();
+    for k in 10..20 {
+        a.do_step(&u, k as f64 * h, h).unwrap();
+        b.do_step(&u, k as f64 * h, h).unwrap();
+        for &o in &outs {
+            assert_eq!(
+                a.output(o, &u).to_bits(),
+                b.output(o, &u).to_bits(),
+                "{}",
+                TABLE[o as usize].name
+            );
+        }
+    }
+    // A planetary state does not restore into a drive without.
+    let plain = Drivetrain::initialize(&bare_drive(1, 0.0), &u, 0.0, None).unwrap();
+    let saved: Drivetrain = postcard::from_bytes(&bytes).unwrap();
+    assert!(saved.restored(plain, &u).is_err());
+}
+
+/// A planetary stage between wave shafts, followed by a spur stage: the natural frequencies
+/// (the roots of the wave shafts' frequency equation, with the planets) and a run.
+#[test]
+fn planetary_stage_between_wave_shafts_runs() {
+    let mut v = planetary_drive(1.0, 5e8, 5e7, 1e-4, 2000.0);
+    let spur = bare_drive(2, 2.0);
+    let base = stage_base(2) as usize;
+    v[base..base + STAGE_ROWS as usize].copy_from_slice(&spur[base..base + STAGE_ROWS as usize]);
+    set(&mut v, "n", 2.0);
+    for j in 1..=3 {
+        set(&mut v, &format!("shaft[{j}].shaftModel"), 2.0);
+    }
+    set(&mut v, "w_start", 20.0);
+    set(&mut v, "rtol", 1e-6);
+    let u = inputs_with(30.0, -50.0);
+    let mut d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
+    // motor, sun, carrier, pinion 2, wheel 2, load; 3 planets.
+    assert_eq!(d.sys.n_dof(), 6);
+    let f1 = d.output(vr::NAT_FREQ, &u);
+    assert!(f1 > 0.0 && f1.is_finite(), "{f1}");
+    assert!(d.modal_report.contains("f3 = "), "{}", d.modal_report);
+    for k in 0..20 {
+        d.do_step(&u, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    assert!(d.output(vr::LOAD_W, &u).is_finite());
+}
