@@ -104,6 +104,51 @@ fn drivetrain_do_step_does_not_allocate() {
     assert_eq!(n, 0, "{n} heap allocations");
 }
 
+/// The same with stage 1 a planetary stage (3 planets, the wider integrator) and a spur stage.
+#[test]
+fn drivetrain_planetary_do_step_does_not_allocate() {
+    use gearfmu::models::drivetrain::{vr as dvr, Drivetrain};
+    use gearfmu::models::{Causality, InputSignal, Model};
+    let vars = Drivetrain::variables();
+    let mut values: Vec<f64> = vars.iter().map(|v| v.start.unwrap_or(0.0)).collect();
+    let mut set = |name: &str, x: f64| {
+        let i = vars.iter().position(|v| v.name == name).unwrap();
+        values[i] = x;
+    };
+    for (name, x) in [
+        ("n", 2.0),
+        ("stage[1].type", 2.0),
+        ("stage[1].z_a", 20.0),
+        ("stage[1].z_b", 31.0),
+        ("stage[1].z_r", 82.0),
+        ("stage[1].geometry.module", 3e-3),
+        ("stage[1].mesh.stiffnessFromGeometry", 0.0),
+    ] {
+        set(name, x);
+    }
+    let mut inputs: Vec<InputSignal> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| InputSignal {
+            value: v.start.unwrap_or(0.0),
+            ..Default::default()
+        })
+        .collect();
+    let mut m = Drivetrain::initialize(&values, &inputs, 0.0, None).unwrap();
+    let h = 1e-4;
+    m.do_step(&inputs, 0.0, h).unwrap();
+    let before = allocs();
+    let mut sum = 0.0;
+    for i in 1..300 {
+        inputs[0].value = (i % 7) as f64;
+        m.do_step(&inputs, i as f64 * h, h).unwrap();
+        sum += m.output(dvr::STAGE_OUT, &inputs) + m.output(dvr::PL_OUT, &inputs);
+    }
+    let n = allocs() - before;
+    assert!(sum.is_finite());
+    assert_eq!(n, 0, "{n} heap allocations");
+}
+
 /// With a random backlash (seeded noise drawn per communication step, on flexible bearings)
 /// the step allocates nothing once the sample buffer has grown to one step's worth: the
 /// samples before the communication point are dropped in place, the buffer is reused.

@@ -268,9 +268,9 @@ impl Model for Drivetrain {
         check_inputs(inputs, t)?;
         self.mode_before = self.integ.state_at(self.t).1;
         let t_fast = self.sys.time_scale(self.t, &self.integ.y()).0;
-        let blocks = self.sys.blocks.clone();
-        for (i, m) in self.sys.meshes.iter_mut().enumerate() {
-            m.prepare_step(self.t, t + h, &|r| planetary::block_name(&blocks, i, r))?;
+        let (meshes, blocks) = (&mut self.sys.meshes, &self.sys.blocks);
+        for (i, m) in meshes.iter_mut().enumerate() {
+            m.prepare_step(self.t, t + h, &|r| planetary::block_name(blocks, i, r))?;
         }
         let (sys, now) = (&mut self.sys, self.t);
         let end = with_integ!(&mut self.integ, it => {
