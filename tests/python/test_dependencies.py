@@ -170,7 +170,20 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                 # the load flange's c - Zc w reads motor.tau through the load speed
                                 ("load tlm, equilibrium", 0.01, 1e-4,
                                  {"n": 8, "motor.tau": 500.0, "load.coupling": 2, "load.c": -2e4,
-                                  "load.Zc": 1e5, "w_start": 150.0, "startInEquilibrium": True})]}
+                                  "load.Zc": 1e5, "w_start": 150.0, "startInEquilibrium": True}),
+                                # Every default stage planetary (2 planets each, ring teeth
+                                # z_a + 2 z_b of the default stages, sun and carrier the
+                                # stage's pinion and wheel inertias, planets a tenth of the
+                                # wheel's): stage[i].type can be perturbed back to a spur stage.
+                                ("planetary", 0.01, 1e-4,
+                                 {**{f"stage[{i}].type": 2 for i in range(1, 5)},
+                                  **{f"stage[{i}].N": 2 for i in range(1, 5)},
+                                  **{f"stage[{i}].z_r": z for i, z in zip(range(1, 5), (179, 188, 197, 204))},
+                                  **{f"stage[{i}].J_s": j for i, j in zip(range(1, 5), (0.009367565692915924, 0.10352571962836533, 0.8944084117940847, 8.052408397897013))},
+                                  **{f"stage[{i}].J_c": j for i, j in zip(range(1, 5), (1.876108424534512, 20.97345141161364, 183.1055640455569, 1592.3952154044389))},
+                                  **{f"stage[{i}].J_p": j / 10 for i, j in zip(range(1, 5), (1.876108424534512, 20.97345141161364, 183.1055640455569, 1592.3952154044389))},
+                                  **{f"stage[{i}].m_p": m for i, m in zip(range(1, 5), (11.0, 43.0, 152.0, 550.0))},
+                                  "w_start": 150.0})]}
 
 
 def configs(name):

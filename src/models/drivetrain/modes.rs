@@ -104,38 +104,25 @@ pub(super) fn natural_frequencies(sys: &Train) -> Result<([f64; N_FREQ], String)
     let w_max = (TAU * lumped_top * 1.5)
         .max(4.0 * TAU / td_min.max(1e-12))
         .min(1e7);
-    // The determinant on stack matrices (unused rows: identity), each row divided by its
-    // mass (no overflow): one evaluation costs about a microsecond.
-    type Big = nalgebra::SMatrix<f64, MAX_BODIES, MAX_BODIES>;
-    if ns > MAX_BODIES {
-        return Err(ModelError::msg(format!(
-            "natural frequencies of the linearised drive: {ns} coordinates with wave shafts and planets, more than the {MAX_BODIES} of the frequency scan: use lumped shafts with this many planets"
-        )));
-    }
-    let mut k_s = Big::identity();
-    let mut inv_m = [0.0; MAX_BODIES];
-    for i in 0..ns {
-        inv_m[i] = 1.0 / m[(i, i)];
-        for j in 0..ns {
-            k_s[(i, j)] = k[(i, j)] * inv_m[i];
-        }
-    }
-    let det = |w: f64| {
-        let mut a = k_s;
-        for i in 0..ns {
-            a[(i, i)] -= w * w;
-        }
-        for &(i, z, td) in &waves {
-            let d = modal::wave_shaft_stiffness(z, td, w);
-            a[(i, i)] += d[0][0] * inv_m[i];
-            a[(i, i + 1)] += d[0][1] * inv_m[i];
-            a[(i + 1, i)] += d[1][0] * inv_m[i + 1];
-            a[(i + 1, i + 1)] += d[1][1] * inv_m[i + 1];
-        }
-        a.determinant()
-    };
     let w_min = 1e-3 * TAU;
-    let roots = modal::roots(det, w_min, w_max, SCAN_INTERVALS);
+    // The determinant on stack matrices (unused rows: identity), each row divided by its
+    // mass (no overflow): one evaluation costs about a microsecond. With planets beyond the
+    // chain's largest size, a larger stack matrix.
+    let roots = if ns <= MAX_BODIES {
+        modal::roots(
+            scaled_det::<MAX_BODIES>(&k, &m, ns, &waves),
+            w_min,
+            w_max,
+            SCAN_INTERVALS,
+        )
+    } else {
+        modal::roots(
+            scaled_det::<{ MAX_BODIES + MAX_DT_PLANETS }>(&k, &m, ns, &waves),
+            w_min,
+            w_max,
+            SCAN_INTERVALS,
+        )
+    };
     report.push_str("natural frequencies of the linearised drive (wave shafts: roots of det(D(w) - w^2 M)); mode shapes = DOF angles (motor first), normalized to the largest:");
     for (i, r) in roots.iter().take(N_FREQ).enumerate() {
         freqs[i] = r / TAU;
@@ -148,6 +135,41 @@ pub(super) fn natural_frequencies(sys: &Train) -> Result<([f64; N_FREQ], String)
         ));
     }
     Ok((freqs, report))
+}
+
+/// `det(K + D(w) - w^2 M)` with each row divided by its mass, on a `D x D` stack matrix
+/// whose rows beyond `ns` are the identity's.
+fn scaled_det<'a, const D: usize>(
+    k: &DMatrix<f64>,
+    m: &DMatrix<f64>,
+    ns: usize,
+    waves: &'a [(usize, f64, f64)],
+) -> impl Fn(f64) -> f64 + 'a
+where
+    nalgebra::Const<D>: nalgebra::DimMin<nalgebra::Const<D>, Output = nalgebra::Const<D>>,
+{
+    let mut k_s = nalgebra::SMatrix::<f64, D, D>::identity();
+    let mut inv_m = [0.0; D];
+    for i in 0..ns {
+        inv_m[i] = 1.0 / m[(i, i)];
+        for j in 0..ns {
+            k_s[(i, j)] = k[(i, j)] * inv_m[i];
+        }
+    }
+    move |w: f64| {
+        let mut a = k_s;
+        for i in 0..ns {
+            a[(i, i)] -= w * w;
+        }
+        for &(i, z, td) in waves {
+            let d = modal::wave_shaft_stiffness(z, td, w);
+            a[(i, i)] += d[0][0] * inv_m[i];
+            a[(i, i + 1)] += d[0][1] * inv_m[i];
+            a[(i + 1, i)] += d[1][0] * inv_m[i + 1];
+            a[(i + 1, i + 1)] += d[1][1] * inv_m[i + 1];
+        }
+        a.determinant()
+    }
 }
 
 /// The natural-frequency computation's failure as the model's error.

@@ -553,3 +553,35 @@ fn planetary_stage_between_wave_shafts_runs() {
     }
     assert!(d.output(vr::LOAD_W, &u).is_finite());
 }
+
+/// The default drive (wave shafts, the dq motor, the load ramp) with its four stages made
+/// planetary (2 planets each, ring teeth `z_a + 2 z_b`, sun and carrier the stage's pinion
+/// and wheel inertias, planets a tenth of the wheel's): 8 planets in all, 22 coordinates in
+/// the frequency scan of the wave shafts (beyond the chain's 18); it starts and runs (the
+/// configuration of tests/python/test_dependencies.py).
+#[test]
+fn default_drive_with_four_planetary_stages_runs() {
+    let mut v = super::tests::defaults();
+    let m_p = [11.0, 43.0, 152.0, 550.0];
+    for i in 1..=4 {
+        let m = mesh_map(i);
+        let (za, zb) = (v[m.vr(mv::Z_A) as usize], v[m.vr(mv::Z_B) as usize]);
+        let (ja, jb) = (v[stage_base(i) as usize], v[stage_base(i) as usize + 1]);
+        set(&mut v, &format!("stage[{i}].type"), 2.0);
+        set(&mut v, &format!("stage[{i}].N"), 2.0);
+        set(&mut v, &format!("stage[{i}].z_r"), za + 2.0 * zb);
+        set(&mut v, &format!("stage[{i}].J_s"), ja);
+        set(&mut v, &format!("stage[{i}].J_c"), jb);
+        set(&mut v, &format!("stage[{i}].J_p"), jb / 10.0);
+        set(&mut v, &format!("stage[{i}].m_p"), m_p[i - 1]);
+    }
+    let u = super::tests::inputs();
+    let mut d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
+    assert_eq!(d.sys.planetary.len(), 4);
+    let f1 = d.output(vr::NAT_FREQ, &u);
+    assert!(f1 > 0.0 && f1.is_finite(), "{f1}");
+    for k in 0..10 {
+        d.do_step(&u, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    assert!(d.output(vr::MOTOR_W, &u).is_finite());
+}
