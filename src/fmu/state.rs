@@ -131,8 +131,10 @@ pub(super) fn parse_state<M: Model>(
     }
     let mut core = core;
     if let Some(m) = core.model.take() {
+        let mut values = core.values.clone();
+        M::restore_parameters(&mut values);
         let fresh = M::initialize_with_strings(
-            &core.values,
+            &values,
             &core.strings,
             resources,
             &core.inputs,

@@ -275,6 +275,11 @@ impl Model for Drivetrain {
         }
     }
 
+    /// Without the static start: the restored state has its own.
+    fn restore_parameters(values: &mut [f64]) {
+        values[vr::START_EQ as usize] = 0.0;
+    }
+
     fn me_states() -> &'static [crate::models::exchange::StateVar] {
         &exchange::STATES
     }

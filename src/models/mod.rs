@@ -603,6 +603,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     fn initial_dependencies(vr: u32) -> Vec<u32> {
         conservative_initial_dependencies(Self::variables(), vr, &[])
     }
+
+    /// The parameters of the fresh model that a restored FMU state is checked against
+    /// ([`Model::restored`]), from the run's: a model whose start solves something from the
+    /// inputs (`startInEquilibrium`) leaves that out, for the restored state brings its own
+    /// start, and the inputs of now (with the derivatives a master set) may have no solution.
+    fn restore_parameters(_values: &mut [f64]) {}
 }
 
 /// The conservative initial dependencies of output `vr`: its step-mode inputs (`depends_on`),

@@ -75,7 +75,15 @@ impl PlanetaryStage {
         let set = &sys.set;
         let z = &y.as_slice()[..NZ];
         let zd = &y.as_slice()[ZD..ZD + NZ];
-        let (a, w, acc) = (set.absolute(z), set.absolute(zd), set.absolute(&v.zdd));
+        let (a, w) = (set.absolute(z), set.absolute(zd));
+        // A free member's acceleration from its own torques, `(tau_f + mesh torque)/J_f` (the
+        // coordinates' accelerations mapped back would mix the other flanges' torques in by
+        // rounding, which a master would see as a feedthrough it was not told of).
+        let mesh_tau = sys.mesh_torques(&v);
+        let acc: [f64; 3] = std::array::from_fn(|f| match set.held {
+            Some(h) if h == f => 0.0,
+            _ => (v.tau[f] + mesh_tau[f]) / set.j[f],
+        });
         let mut o = vec![0.0; N_OUT];
         let at = |v: u32| (v - vr::FLANGE_OUT) as usize;
         for f in 0..3u32 {
@@ -412,6 +420,17 @@ impl Model for PlanetaryStage {
             "{impacts} impacts in the step; {}",
             changed.join(", ")
         ))
+    }
+
+    /// The conservative default with the flange torques for the outputs that the static start
+    /// makes read them ([`variables::output_initial_dependencies`]).
+    fn initial_dependencies(v: u32) -> Vec<u32> {
+        variables::output_initial_dependencies(v)
+    }
+
+    /// Without the static start: the restored state has its own.
+    fn restore_parameters(values: &mut [f64]) {
+        values[vr::START_EQ as usize] = 0.0;
     }
 
     fn me_states() -> &'static [crate::models::exchange::StateVar] {

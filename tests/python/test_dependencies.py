@@ -130,6 +130,35 @@ def start_of(v, config):
 # GearStage one with startInEquilibrium too, where the start deflection reads the start torque
 # c - Zc*w); the Shaft's TLM waves start from its static twist and end speeds.
 TLM = ("tlm", 0.01, 1e-4)
+def _planetary_equilibrium(held, torques, tlm):
+    """A PlanetaryStage start point in static equilibrium with `held` ("sun", "carrier" or
+    "ring") held and the flange torques `torques` (balanced for the teeth below; loaded enough
+    for every planet to stay on its flanks against the default TE), as inputs or as TLM waves
+    `c` with impedances `Zc`; 8 double planets (teeth 40/10/10/72), so that every planet's
+    outputs and every mesh kind are seen."""
+    free = {"sun": 2, "carrier": 1, "ring": 1}[held]
+    sv = {"N": 8, "sunFixed": held == "sun", "carrierFixed": held == "carrier", "ringFixed": held == "ring",
+          "startInEquilibrium": True, "w_start": 100.0, "w_startMember": free,
+          "planet.meshError[2]": 1e-6}
+    sv.update({"planetType": 2, "z_s": 40, "z_p": 10, "z_p2": 10, "z_r": 72})
+    for (f, tau), zc in zip(torques.items(), (0.02, 2.0, 5.0)):
+        if tlm:
+            sv.update({f"{f}.coupling": 2, f"{f}.c": tau, f"{f}.Zc": zc})
+        else:
+            sv[f"{f}.tau"] = tau
+    name = f"{held} held, {'tlm, ' if tlm else ''}equilibrium"
+    return (name, 0.01, 1e-4, sv)
+
+
+PLANETARY_EQUILIBRIA = [
+    _planetary_equilibrium(held, torques, tlm)
+    for held, torques in (("ring", {"sun": 2000.0, "carrier": 1600.0, "ring": -3600.0}),
+                          ("sun", {"sun": 12500.0, "carrier": 10000.0, "ring": -22500.0}),
+                          ("carrier", {"sun": 2000.0, "carrier": 1600.0, "ring": -3600.0}))
+    for tlm in (False, True)
+]
+
+
 EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                     (*TLM, {"flange.coupling": 2, "flange.Zc": 20.0, "w_start": 10.0})],
                  "Load": [(*TLM, {"flange.coupling": 2, "flange.Zc": 20.0, "w_start": 10.0})],
@@ -147,7 +176,12 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                      {"N": 1, "ringFixed": False, "sun.tau": 5.0}),
                                     ("double planet", 0.01, 1e-4,
                                      {"N": 1, "planetType": 2, "z_s": 30, "z_p": 18, "z_p2": 18, "z_r": 90,
-                                      "w_start": 50.0, "sun.tau": 5.0})],
+                                      "w_start": 50.0, "sun.tau": 5.0}),
+                                    # The static start with each member held, with torque and
+                                    # with TLM couplings on every flange (a held flange's c
+                                    # enters its support; its Zc meets w = 0): planet 2 sits
+                                    # further open, so the sharing reads the torques too.
+                                    *PLANETARY_EQUILIBRIA],
                  "Drivetrain": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                 ("backlash", 0.01, 1e-4,
                                  {f"stage[{i}].backlash": 1e-4 for i in range(1, 9)}),

@@ -159,26 +159,32 @@ def cs_tight(fmu, scenario, names):
 @pytest.mark.parametrize("fmu,scenario", ME_CASES, ids=[f"{f.stem}-{s}" for f, s in ME_CASES])
 @pytest.mark.parametrize("master", list(ME_MASTERS))
 def test_model_exchange_agrees_with_the_cs_reference(master, fmu, scenario):
-    """The ME run (the master's solver at rtol 1e-10) against the CS reference of the matrix
-    (fmpy.simulate_fmu in CS, the FMU's DOPRI5 at its default rtol 1e-8), at every
-    communication point, relative to each output's largest value. Both approximate one
-    solution, so their difference is bounded by the sum of their errors:
+    """The ME run against the CS reference of the matrix (fmpy.simulate_fmu in CS, the FMU's
+    own solver at its default rtol), at every communication point, relative to each output's
+    largest value. The master runs at rtol 1e-10 and at 1e-12; both approximate one solution
+    with the CS reference, so the difference of the converged run (1e-12) is bounded by the sum
+    of their errors:
     - the CS reference's error, estimated from the same run at rtol 1e-11 (whose own error is
-      about 1/1000 of it): e_cs = |CS(1e-8) - CS(1e-11)|, as its running maximum over time (a
+      about 1/1000 of it): e_cs = |CS - CS(1e-11)|, as its running maximum over time (a
       difference that happens to cross 0 is no smaller error), with a factor 10 for an
       estimate that understates;
-    - the ME run's error: the same dynamics at a 100 times tighter tolerance amplify its local
-      errors by as much as the CS run's (e_cs / 100, inside the factor 10), plus its own
-      accumulated local error where nothing amplifies, 100 rtol = 1e-8.
-    So: |ME - CS| <= 10 e_cs + 1e-8. The bound deliberately does not use the ME run's own
-    estimate e_me = |ME(1e-10) - ME(1e-12)| (reported): an FMU defect that makes the ME result
-    depend on where the solver stops inflates e_me and would loosen the bound (the stale
+    - the ME run's error: the same dynamics amplify its local errors by as much as the CS
+      run's (inside the factor 10), plus its own accumulated error where nothing amplifies:
+      1e-8, 10^4 times the tolerance of the converged run. A solver's global error on lightly
+      damped oscillations can be hundreds of times its tolerance: CVODE (BDF) at 1e-10 on the
+      PlanetaryStage's mesh modes excited by the TE, ~20 steps per period, measured 3.4e-8
+      (planetary_loaded, ring.tau_support; 7e-10 at 1e-12), so the bound is put on the
+      converged run and the 1e-10 run's difference is reported.
+    So: |ME(1e-12) - CS| <= 10 e_cs + 1e-8. The bound deliberately does not use the ME run's
+    own estimate e_me = |ME(1e-10) - ME(1e-12)| (reported): an FMU defect that makes the ME
+    result depend on where the solver stops inflates e_me and would loosen the bound (the stale
     stiffness segment of rect_rattle before the fix: 41 % at t = 3.1 ms, with e_me as large,
-    where 10 e_cs + 1e-8 is 8e-7). In the rattling scenarios (rect_rattle, bearings_rattle,
-    random_backlash) the impacts amplify every error and the CS reference itself is accurate
-    only at first: the bound stays below 1e-6 for the first 0.2 ms (random_backlash), 1.5 ms
-    (bearings_rattle) and 5.5 ms (rect_rattle), and e_cs grows to O(1) by the end; the bound
-    follows it, tight while the reference is (measured: |ME - CS| up to 0.58 of it)."""
+    where 10 e_cs + 1e-8 is 8e-7); such a defect does not go away at a tighter tolerance. In
+    the rattling scenarios (rect_rattle, bearings_rattle, random_backlash, planetary_rattle)
+    the impacts amplify every error and the CS reference itself is accurate only at first: the
+    bound stays below 1e-6 for the first 0.2 ms (random_backlash), 1.5 ms (bearings_rattle)
+    and 5.5 ms (rect_rattle), and e_cs grows to O(1) by the end; the bound follows it, tight
+    while the reference is."""
     run, note = ME_MASTERS[master]
     fmu = str(fmu)
     outputs = outputs_for(pathlib.Path(fmu).stem, scenario)
@@ -199,15 +205,17 @@ def test_model_exchange_agrees_with_the_cs_reference(master, fmu, scenario):
     e_cs = np.maximum.accumulate(np.abs(ref - ref_tight) / scale, axis=0)
     e_me = np.maximum.accumulate(np.abs(got - tight) / scale, axis=0)
     bound = ME_FACTOR * e_cs + ME_FLOOR
+    err_tight = np.abs(tight - ref) / scale
     # Where the bound is tight (1e-6 or below at every output): the share of the run.
     strict = np.all(bound <= 1e-6, axis=1)
     window = len(strict) if strict.all() else int(np.argmin(strict))
-    in_window = float(err[:window].max()) if window else float("nan")
-    RESULTS[label] = (True, float(err.max()), f"{note}; rtol 1e-10; bound 10 e_cs + 1e-8 <= 1e-6 over "
+    in_window = float(err_tight[:window].max()) if window else float("nan")
+    RESULTS[label] = (True, float(err_tight.max()), f"{note}; rtol 1e-12; bound 10 e_cs + 1e-8 <= 1e-6 over "
                       f"{window / len(strict):.0%} of the run, max difference there {in_window:.1e}; max difference / "
-                      f"bound {float((err / bound).max()):.2f}; ME's own estimate e_me up to {float(e_me.max()):.1e}",
-                      bool(np.all(err <= bound)))
-    i, j = np.unravel_index(np.argmax(err / bound), err.shape)
-    assert np.all(err <= bound), (
-        f"{outputs[j]} at row {i} (t = {(i + 1) * read_scenario(scenario)[1]:g}): difference {err[i, j]:.2e} of its "
+                      f"bound {float((err_tight / bound).max()):.2f}; at rtol 1e-10 max difference {float(err.max()):.1e}, "
+                      f"ME's own estimate e_me up to {float(e_me.max()):.1e}",
+                      bool(np.all(err_tight <= bound)))
+    i, j = np.unravel_index(np.argmax(err_tight / bound), err.shape)
+    assert np.all(err_tight <= bound), (
+        f"{outputs[j]} at row {i} (t = {(i + 1) * read_scenario(scenario)[1]:g}): difference {err_tight[i, j]:.2e} of its "
         f"range, bound {bound[i, j]:.2e} (e_cs {e_cs[i, j]:.1e}, e_me {e_me[i, j]:.1e})")

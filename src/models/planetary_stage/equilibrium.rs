@@ -59,7 +59,9 @@ fn active(set: &Set) -> Vec<usize> {
 /// gaps, sharing the clearance equally. Solved as a linear system for the
 /// deflections and the rigid accelerations, with the flanks and the unloaded planets taken
 /// from the previous solution until they no longer change. Refused when that does not settle
-/// (or no planet can carry the load).
+/// (or no planet can carry the load), when an unloaded planet would have to accelerate with
+/// the set (no force turns it: unbalanced start torques), or when a mesh error would put its
+/// planet past its back flanks.
 pub(super) fn start_in_equilibrium(
     sys: &Planetary,
     t0: f64,
@@ -98,7 +100,9 @@ pub(super) fn start_in_equilibrium(
         .collect();
     let m = mass(set, &idx);
     let row = |i: usize| idx.iter().position(|&r| r == i).expect("active");
-    let solve = |loaded: &[bool; MAX_PLANETS], flank: f64| -> Result<[f64; NZ], ModelError> {
+    type Solution = ([f64; NZ], [f64; NZ]);
+    // The deflections, and the rigid accelerations at the large coordinates.
+    let solve = |loaded: &[bool; MAX_PLANETS], flank: f64| -> Result<Solution, ModelError> {
         let mut kk = k;
         for s in sys.slots() {
             if !loaded[s % MAX_PLANETS] {
@@ -112,6 +116,15 @@ pub(super) fn start_in_equilibrium(
             let x0 = offset[s] + sys.meshes[s].b * flank;
             for (r, &i) in idx.iter().enumerate() {
                 rhs[r] += kk[s] * c[i] * x0;
+            }
+        }
+        // The rigid accelerations are unknowns in place of the large coordinates: their
+        // columns carry the inertia of the rigid motion, M z'' (before an unloaded planet's
+        // rows are replaced below, which have none).
+        for &l in &large {
+            let lc = row(l);
+            for r in 0..idx.len() {
+                a[(r, lc)] = m[(r, lc)];
             }
         }
         // An unloaded planet's own coordinates: its meshes (m of them) share the clearance
@@ -134,25 +147,21 @@ pub(super) fn start_in_equilibrium(
                 rhs[r] = meshes * offset[s] - sum;
             }
         }
-        for &l in &large {
-            let lc = row(l);
-            for r in 0..idx.len() {
-                a[(r, lc)] = m[(r, lc)];
-            }
-        }
         let sol = a.lu().solve(&rhs).ok_or_else(|| {
             ModelError::var(
                 "startInEquilibrium",
                 "the set has no static equilibrium under the start torques (singular stiffness)",
             )
         })?;
-        let mut zs = [0.0; NZ];
+        let (mut zs, mut acc) = ([0.0; NZ], [0.0; NZ]);
         for (r, &i) in idx.iter().enumerate() {
-            if !large.contains(&i) {
+            if large.contains(&i) {
+                acc[i] = sol[r];
+            } else {
                 zs[i] = sol[r];
             }
         }
-        Ok(zs)
+        Ok((zs, acc))
     };
     let x = |zs: &[f64; NZ], s: usize| {
         incidence(set, s)
@@ -165,7 +174,7 @@ pub(super) fn start_in_equilibrium(
     // The direction the load presses the meshes, from the set without backlash.
     let mut loaded = [false; MAX_PLANETS];
     loaded[..set.n].fill(true);
-    let z0 = solve(&loaded, 0.0)?;
+    let (z0, _) = solve(&loaded, 0.0)?;
     let press = (0..set.n).map(|n| k[n] * x(&z0, n)).sum::<f64>().signum();
     if press == 0.0 {
         return Ok(());
@@ -174,7 +183,7 @@ pub(super) fn start_in_equilibrium(
     // pressing its flanks, or none with its meshes in their gaps): Murty's least-index
     // pivoting (Murty 1974) flips the first planet that violates it until none does.
     for _ in 0..(1 << (set.n + 2)) {
-        let zs = solve(&loaded, press)?;
+        let (zs, acc) = solve(&loaded, press)?;
         let violates = |n: usize| {
             let slots = sys.slots().filter(move |s| s % MAX_PLANETS == n);
             if loaded[n] {
@@ -191,6 +200,46 @@ pub(super) fn start_in_equilibrium(
             None => {
                 if !loaded[..set.n].iter().any(|l| *l) {
                     break;
+                }
+                // An unloaded planet whose gaps the solution puts past its back flanks (a mesh
+                // error larger than the clearance) would start wedged, loaded backwards: not a
+                // state this start offers.
+                let wedged = sys
+                    .slots()
+                    .find(|&s| !loaded[s % MAX_PLANETS] && x(&zs, s) * press < -sys.meshes[s].b);
+                if let Some(s) = wedged {
+                    return Err(ModelError::var(
+                        "startInEquilibrium",
+                        format!(
+                            "planet {}'s mesh error would start it on its back flanks (past its backlash): start without startInEquilibrium",
+                            s % MAX_PLANETS + 1
+                        ),
+                    ));
+                }
+                // A planet in its gaps has no force to turn it with the set: it can rest there
+                // only while the set does not accelerate (its inertia torque below 1e-9 of a
+                // loaded planet's mesh torque).
+                let a = set.absolute(&acc);
+                let n_loaded = loaded[..set.n].iter().filter(|l| **l).count() as f64;
+                let mean = (0..set.n)
+                    .filter(|&n| loaded[n])
+                    .map(|n| (k[n] * (x(&zs, n) - sys.meshes[n].b * press)).abs())
+                    .sum::<f64>()
+                    / n_loaded;
+                let adrift = (0..set.n).find(|&n| {
+                    !loaded[n]
+                        && [A_P1 + n, A_P2 + n]
+                            .iter()
+                            .any(|&p| (set.j[p] * a[p]).abs() > 1e-9 * set.rb[1] * mean)
+                });
+                if let Some(n) = adrift {
+                    return Err(ModelError::var(
+                        "startInEquilibrium",
+                        format!(
+                            "planet {} carries no load while the set accelerates under the start torques: it has no static state (balance the start torques, or start without startInEquilibrium)",
+                            n + 1
+                        ),
+                    ));
                 }
                 for i in 0..NZ {
                     if !large.contains(&i) && set.active[i] {

@@ -449,3 +449,73 @@ fn an_equilibrium_start_settles_under_light_load_and_large_errors() {
         assert!(share.iter().all(|s| *s >= 0.0), "{tau:?}: {share:?}");
     }
 }
+
+/// Unbalanced start torques: the set starts in the quasi-static state of its rigid
+/// acceleration, `J_eq a_s = tau_s + tau_c / i` (`i = 1 + z_r/z_s`, ring held; `J_eq = J_s +
+/// J_c*/i^2 + N J_p ((1 - z_r/z_p)/i)^2`, the planets' absolute speed `w_c (1 - z_r/z_p)`),
+/// and keeps its deflections while it accelerates, also with one planet loaded less by a mesh
+/// error. A planet that a larger error unloads has no force to accelerate it with the set, and
+/// one that an error past the clearance would wedge on its back flanks: both refused.
+#[test]
+fn an_accelerating_set_starts_and_stays_in_its_quasi_static_state() {
+    let (z_s, z_p, z_r) = (21.0, 30.0, 81.0);
+    let u = inputs([200.0, -700.0, 0.0]);
+    let setup = |error: f64| {
+        let mut v = defaults();
+        set(&mut v, "startInEquilibrium", 1.0);
+        set(&mut v, "w_start", 100.0);
+        for p in ["sunMesh.", "ringMesh."] {
+            set(&mut v, &format!("{p}mesh.stiffnessModel"), 1.0);
+            set(&mut v, &format!("{p}te.amplitude[1]"), 0.0);
+        }
+        set(&mut v, "planet.meshError[2]", error);
+        v
+    };
+    for error in [0.0, 2e-6] {
+        let v = setup(error);
+        let m0 = PlanetaryStage::initialize(&v, &u, 0.0, None).unwrap();
+        let set_ = &m0.sys.set;
+        let i = 1.0 + z_r / z_s;
+        let j_eq = set_.j[A_S]
+            + set_.j[A_C] / (i * i)
+            + 3.0 * set_.j[A_P1] * ((1.0 - z_r / z_p) / i).powi(2);
+        let a_s = (200.0 - 700.0 / i) / j_eq;
+        let got = out(&m0, "sun.a", &u);
+        assert!((got - a_s).abs() < 1e-9 * a_s.abs(), "{got} vs {a_s}");
+        let d0: Vec<f64> = (1..=3)
+            .map(|n| out(&m0, &format!("sunMesh.x[{n}]"), &u))
+            .collect();
+        let scale = d0.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let m = run(&v, &u, 0.02, 1e-3);
+        for n in 1..=3 {
+            let d = out(&m, &format!("sunMesh.x[{n}]"), &u);
+            assert!(
+                (d - d0[n - 1]).abs() < 1e-9 * scale,
+                "planet {n}: {d} vs {} (error {error})",
+                d0[n - 1]
+            );
+            assert_eq!(out(&m, &format!("sunMesh.impacts[{n}]"), &u), 0.0);
+        }
+        // The light sun's acceleration sees the deflections through the stiff meshes: the
+        // bound is what 1e-9 of the static deflection on each sun mesh accounts for.
+        let bound = 3.0 * set_.rb[0] * m0.sys.meshes[0].k_ref() * 1e-9 * scale / set_.j[A_S];
+        let got = out(&m, "sun.a", &u);
+        assert!((got - a_s).abs() < bound, "{got} vs {a_s} (bound {bound})");
+    }
+    for (error, why) in [
+        (5e-5, "carries no load while the set accelerates"),
+        (3e-4, "back flanks"),
+    ] {
+        let e = PlanetaryStage::initialize(&setup(error), &u, 0.0, None).unwrap_err();
+        assert!(e.to_string().contains(why), "{e}");
+    }
+    // Balanced, the unloaded planet rests in its gaps.
+    let v = setup(5e-5);
+    let m = PlanetaryStage::initialize(
+        &v,
+        &inputs([200.0, -200.0 * (1.0 + z_r / z_s), 0.0]),
+        0.0,
+        None,
+    );
+    assert!(m.is_ok(), "{:?}", m.err());
+}

@@ -214,11 +214,53 @@ pub const PLANET_TYPES: &[(i32, &str)] = &[
     (2, "double planets: sun - planet 1 - planet 2 - ring"),
 ];
 
+/// What a flange's torque reads at a communication point: its input `tau` (torque coupling)
+/// or `c - Zc w` (TLM coupling, [`crate::models::port`]).
 const FLANGE_DEPS: [&[u32]; 3] = [
     &[vr::SUN_TAU, vr::port(0) + 1, vr::port(0) + 3],
     &[vr::CARRIER_TAU, vr::port(1) + 1, vr::port(1) + 3],
     &[vr::RING_TAU, vr::port(2) + 1, vr::port(2) + 3],
 ];
+/// What a held flange's torque reads: `tau` or `c` (it is at rest, so `Zc w = 0`).
+const HELD_DEPS: [&[u32]; 3] = [
+    &[vr::SUN_TAU, vr::port(0) + 1],
+    &[vr::CARRIER_TAU, vr::port(1) + 1],
+    &[vr::RING_TAU, vr::port(2) + 1],
+];
+
+/// `<InitialUnknowns>` of the outputs: the conservative default (the step-mode inputs and
+/// every parameter) and, for the outputs that read the deflections of the start state, the
+/// torques of the flanges that `startInEquilibrium` ([`super::equilibrium`]) solves the
+/// statics with: every flange's torque inputs (a held flange's through its support only). The
+/// sun's angle reads the deflections only with the ring held (the carrier's angle is the
+/// set's reference angle, or 0 held; the sun's is the reference with the carrier held), so
+/// only the sun's and the carrier's torques; the same for the deflection rates of the sun and
+/// planet meshes, whose excitation angle is the sun's relative to the carrier. Speeds are the
+/// start speeds.
+pub(super) fn output_initial_dependencies(v: u32) -> Vec<u32> {
+    let all: Vec<u32> = FLANGE_DEPS.concat();
+    // The excitation angle of the sun and planet meshes, the sun's rotation relative to the
+    // carrier (their rate `x' = -e'(theta) theta'`), reads the deflections as the sun's angle
+    // does.
+    let sun_relative = |n: u32| [0, 2].iter().any(|&k| v == vr::mesh_out(k, 3, n));
+    let extra: Vec<u32> = match v {
+        _ if v == vr::flange(0, 0) || (0..MAX_PLANETS as u32).any(sun_relative) => {
+            [FLANGE_DEPS[0], FLANGE_DEPS[1]].concat()
+        }
+        _ if v == vr::flange(2, 0) || v == vr::E_STORED => all,
+        _ if (0..3).any(|f| v == vr::flange(f, 2)) => all,
+        _ if (vr::SUPPORT..vr::SUPPORT + 3).contains(&v) => {
+            let h = (v - vr::SUPPORT) as usize;
+            (0..3)
+                .flat_map(|f| if f == h { HELD_DEPS[f] } else { FLANGE_DEPS[f] })
+                .copied()
+                .collect()
+        }
+        _ if (vr::MESH_OUT..vr::PLANET_W).contains(&v) => all,
+        _ => Vec::new(),
+    };
+    crate::models::conservative_initial_dependencies(&TABLE, v, &extra)
+}
 
 pub(super) static TABLE: [Variable; vr::COUNT as usize] = build_table();
 
@@ -285,21 +327,21 @@ const fn build_table() -> [Variable; vr::COUNT as usize] {
             Real,
             "N.m",
             "torque the support applies to the sun while it is held (0 if free)",
-            FLANGE_DEPS[0],
+            HELD_DEPS[0],
         ),
         output(
             "carrier.tau_support",
             Real,
             "N.m",
             "torque the support applies to the carrier while it is held (0 if free)",
-            FLANGE_DEPS[1],
+            HELD_DEPS[1],
         ),
         output(
             "ring.tau_support",
             Real,
             "N.m",
             "torque the support applies to the ring while it is held (0 if free)",
-            FLANGE_DEPS[2],
+            HELD_DEPS[2],
         ),
     ];
     const ENERGY: [Variable; 6] = [
