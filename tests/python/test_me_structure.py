@@ -392,7 +392,17 @@ def test_initial_unknowns_contain_perturbation(name):
             for k, s in observe_init(r, cfg, stop, knowns, perturbed).items():
                 seen[k] |= s
         assert used, "no configuration gives the state variables"
-        never = sorted({k.name for k in knowns} - perturbed)
+        # A planetary stage has no Model Exchange form (refused, naming the variable): a used
+        # stage's type has no other admissible value here; that it is refused is checked.
+        no_me_form = {f"stage[{i}].type" for i in range(1, 9)} if name == "Drivetrain" else set()
+        for k in (k for k in knowns if k.name in no_me_form and k.name not in perturbed):
+            label, stop, cfg = init_configs(name)[0]
+            r.fresh(cfg, stop)
+            r.set(k, 2)
+            with pytest.raises(FMICallException):
+                r.read()
+            r.fresh(cfg, stop)
+        never = sorted({k.name for k in knowns} - perturbed - no_me_form)
         assert not never, f"no admissible perturbation in any configuration of {never}"
         problems = [f"{v} changes with {sorted(seen[v] - decl[v])}, not declared"
                     for v in decl if seen[v] - decl[v]]
