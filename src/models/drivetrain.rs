@@ -91,19 +91,20 @@ const NW: usize = N + 2 * MAX_DT_PLANETS;
 /// First planet state.
 const PL_STATE: usize = N;
 type Wide = SVector<f64, NW>;
-/// State size of a drive with mesh losses (some spur stage's `mesh.frictionModel` > 0) whose
-/// chain uses all its `N` states (8 stages, no rigid shaft, the built-in motor): the chain's
-/// `N`, then `loss.energy` \[J\] at [`LOSS_STATE`].
+/// State size of a drive without planetary stages with mesh losses (some stage's
+/// `mesh.frictionModel` > 0) whose chain uses all its `N` states (8 stages, no rigid shaft,
+/// the built-in motor): the chain's `N`, then `loss.energy` \[J\] at [`LOSS_STATE`].
 ///
 /// `loss.energy' = loss.power` is integrated in the first state the chain leaves unused
 /// (identically 0 without losses: "Unused states stay 0", off in the error norm) when it has
 /// one ([`Train::loss_state`], [`Integ::Chain`]), so that a drive whose losses vanish (drag
 /// coefficients 0) runs bit for bit as without them; only a full chain takes this `NL`-state
 /// system ([`Integ::Lossy`]). A drive without losses keeps the `N` states, tolerances and
-/// error norm of before. Planetary stages have no losses yet, so a drive is either wide or
-/// lossy, never both (in the padded [`Wide`] vectors of [`Integ::state_at`] the loss energy
-/// of `NL` sits where a planetary drive's first planet state would, which no lossy drive
-/// reads).
+/// error norm of before. A drive with planetary stages keeps its `NW` states and integrates
+/// `loss.energy` in a free chain state or after its planets' states, so a drive is either
+/// wide or lossy, never both (in the padded [`Wide`] vectors of [`Integ::state_at`] the loss
+/// energy of `NL` sits where a planetary drive's first planet state would, which no lossy
+/// drive reads).
 const NL: usize = N + 1;
 /// The `loss.energy` state of the `NL`-state system.
 const LOSS_STATE: usize = N;
@@ -124,7 +125,7 @@ mod variables;
 use crate::models::planetary_stage::MAX_PLANETS;
 use build::{tolerances, train_from_params, Settings};
 use modes::natural_frequencies;
-use planetary::PlanetStage;
+use planetary::{PlanetLosses, PlanetStage};
 use system::*;
 pub use variables::*;
 
@@ -133,7 +134,7 @@ const N_OUT: usize = (vr::NAT_FREQ - vr::MOTOR_PHI) as usize;
 /// The planetary stages' output block, cached after the first.
 const N_PL_OUT: usize = (vr::MESH_E - vr::PL_OUT) as usize;
 /// The loss outputs, cached after the planetary ones.
-const N_LOSS_OUT: usize = (vr::COUNT - vr::LOSS_POWER) as usize;
+const N_LOSS_OUT: usize = (vr::LOSS_END - vr::LOSS_POWER) as usize;
 
 /// The solver: on the chain's `N` states, on `NW` with planetary stages, or on `NL` with
 /// mesh losses.
@@ -269,7 +270,7 @@ impl Model for Drivetrain {
             ));
         }
         let mode = sys.consistent_mode(None, t0, &y);
-        let integ = if sys.loss_state == LOSS_STATE {
+        let integ = if sys.loss_state == LOSS_STATE && sys.planetary.is_empty() {
             // The chain's tolerances, and loss.energy's ([`tolerances`]).
             let (rel, nominal) = tolerances::<NL>(&sys, rtol, w0);
             let y = Lossy::from_fn(|i, _| if i < N { y[i] } else { 0.0 });
@@ -532,6 +533,8 @@ impl Model for Drivetrain {
 mod equilibrium_tests;
 #[cfg(test)]
 mod friction_tests;
+#[cfg(test)]
+mod planetary_friction_tests;
 #[cfg(test)]
 mod planetary_tests;
 #[cfg(test)]

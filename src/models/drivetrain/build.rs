@@ -67,13 +67,6 @@ pub(super) fn train_from_params(
     for i in 1..=n_stages {
         let b = stage_base(i);
         let pos = |v| params::positive(&TABLE, values, v);
-        let friction_row = mesh_map(i).vr(mv::FRICTION_MODEL);
-        if params::param(values, planetary_base(i)) == 2.0 && values[friction_row as usize] != 0.0 {
-            return Err(ModelError::var(
-                TABLE[friction_row as usize].name,
-                "mesh friction and gear losses are not available on a planetary stage (stage[i].type = 2) yet: use 0",
-            ));
-        }
         let mut mesh = MeshCoupling::from_params(&MeshParams {
             values,
             strings,
@@ -190,6 +183,8 @@ pub(super) fn train_from_params(
         loss_state: NO_LOSS_STATE,
     };
     sys.loss_state = sys.choose_loss_state();
+    check_loss_room(&sys)?;
+    check_indicator_budget(&sys)?;
     let start_eq = params::param(values, vr::START_EQ) != 0.0;
     Ok((
         sys,
@@ -376,4 +371,41 @@ pub(super) fn tolerances<const S: usize>(
         nominal[sys.loss_state] = e;
     }
     (rel, nominal)
+}
+
+/// Refuses a drive with planetary stages whose states leave no room for `loss.energy`: all
+/// 8 stages on flexible shafts, the built-in motor and 8 planets ([`Train::choose_loss_state`]).
+fn check_loss_room(sys: &Train) -> Result<(), ModelError> {
+    if sys.loss_state != NO_LOSS_STATE && sys.loss_state >= NW {
+        let i = sys.meshes.iter().position(|m| m.has_losses()).unwrap_or(0);
+        return Err(ModelError::var(
+            super::planetary::block_name(&sys.blocks, i, mv::FRICTION_MODEL),
+            "mesh losses need a state for loss.energy, and this drive uses all of them (8 stages on flexible shafts, the built-in motor and 8 planets): make a shaft rigid, use fewer planets, or 0",
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a drive whose meshes' event indicators ([`MeshCoupling::indicator_count`]) and
+/// the load law's kink do not fit the solver's [`crate::integrator::MAX_INDICATORS`] (the
+/// sliding friction's segment events on many planetary meshes), naming the first mesh with
+/// sliding friction.
+fn check_indicator_budget(sys: &Train) -> Result<(), ModelError> {
+    let count: usize = 1 + sys
+        .meshes
+        .iter()
+        .map(|m| m.indicator_count())
+        .sum::<usize>();
+    if count > crate::integrator::MAX_INDICATORS {
+        let i = sys
+            .meshes
+            .iter()
+            .position(|m| m.sliding().is_some())
+            .unwrap_or(0);
+        return Err(ModelError::var(
+            super::planetary::block_name(&sys.blocks, i, mv::FRICTION_MODEL),
+            format!("the sliding friction's segment events on {} meshes make {count} event indicators, more than the solver has ({}): use it on fewer meshes, or friction model 1", sys.meshes.len(), crate::integrator::MAX_INDICATORS),
+        ));
+    }
+    Ok(())
 }

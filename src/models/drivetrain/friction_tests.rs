@@ -284,15 +284,10 @@ fn defaults_and_vanishing_losses_are_unchanged() {
     }
 }
 
-/// Losses on a planetary stage are refused, naming the variable, and so is Model Exchange
-/// with losses.
+/// Model Exchange with losses is refused, naming the variable (planetary stages:
+/// [`super::planetary_friction_tests`]).
 #[test]
-fn planetary_losses_and_model_exchange_are_refused() {
-    let mut v = defaults();
-    set(&mut v, "stage[2].type", 2.0);
-    set(&mut v, "stage[2].mesh.frictionModel", 1.0);
-    let e = Drivetrain::initialize(&v, &inputs(), 0.0, None).unwrap_err();
-    assert!(e.to_string().contains("stage[2].mesh.frictionModel"), "{e}");
+fn model_exchange_with_losses_is_refused() {
     let mut v = bare_drive(2, 1.0);
     set(&mut v, "stage[2].mesh.frictionModel", 2.0);
     let d = Drivetrain::initialize(&v, &inputs(), 0.0, None).unwrap();

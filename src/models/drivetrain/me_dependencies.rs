@@ -182,7 +182,7 @@ pub(super) fn output_initial_dependencies(v: u32) -> Vec<u32> {
         MOTOR_A | LOAD_PHI | LOAD_W | LOAD_A | LOAD_TAU_LAW | LOAD_TAU_LINE
     ) || (STAGE_OUT..NAT_FREQ).contains(&v)
         || v == LOSS_POWER
-        || (STAGE_LOSS..COUNT).contains(&v);
+        || (STAGE_LOSS..LOSS_END).contains(&v);
     let extra = if reads_static {
         [MOTOR_TAU_IN, LOAD_TAU_IN].concat()
     } else {

@@ -59,7 +59,88 @@ pub(super) struct StageForces {
     pub tau_p: [f64; MAX_PLANETS],
 }
 
+/// What the losses of one planet's meshes add to the stage's lossless torques, and their
+/// power ([`PlanetStage::losses`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct PlanetLosses {
+    /// Torques on sun, carrier and the planet beyond the lossless mesh torques \[N.m\].
+    pub tau_s: f64,
+    pub tau_c: f64,
+    pub tau_p: f64,
+    /// Loss power of both meshes and their members' drag \[W\].
+    pub loss: f64,
+    /// Friction force of the sun mesh \[N\] ([`crate::models::mesh::Transmit::friction`]).
+    pub friction: f64,
+}
+
 impl PlanetStage {
+    /// The losses of planet `n`'s sun and ring meshes at their forces `f = (F_sn, F_rn)`,
+    /// the sun's and the carrier's absolute speeds `w_s`, `w_c` and the planet's speed
+    /// relative to the carrier `w_n` \[rad/s\]. Each mesh transmits its force with its
+    /// losses in the carrier frame ([`crate::models::planetary::transmit`], the ring mesh an
+    /// internal pair), in PlanetaryStage's mesh senses
+    /// ([`crate::models::planetary_stage::set::Set::members`]): the sun mesh's pinion is the
+    /// sun (angle `q_s`), its wheel the planet (`-q_n`); the ring mesh's pinion the planet
+    /// (`-q_n`), its wheel the held ring (`phi_c`). What each adds to the lossless `-rb_a F`,
+    /// `+rb_b F` acts on the member, the carrier taking its negative (the ring's goes to the
+    /// housing). Drag: the sun's on its absolute speed (from planet 1's sun mesh only, once
+    /// for the stage), each planet's on its speed relative to the carrier (the reaction on
+    /// the carrier pin) from both its meshes' rows, the held ring's none.
+    #[allow(clippy::too_many_arguments)]
+    pub fn losses(
+        &self,
+        meshes: &[MeshCoupling],
+        modes: &[Mode],
+        kins: (&Kin, &Kin),
+        f: (f64, f64),
+        n: usize,
+        w_s: f64,
+        w_c: f64,
+        w_n: f64,
+    ) -> PlanetLosses {
+        use crate::models::planetary::transmit;
+        let [rbs, rbp, _, rbr] = self.rb;
+        let (is, ir) = (self.sun[n], self.ring[n]);
+        let mut out = PlanetLosses::default();
+        if meshes[is].has_losses() {
+            let m = &meshes[is];
+            let tr = transmit(m, false, &modes[is], kins.0, f.0, rbs, w_s - w_c, rbp, -w_n);
+            let (da, db) = (tr.tau_a + rbs * f.0, tr.tau_b - rbp * f.0);
+            let dr = m.drag(if n == 0 { w_s } else { 0.0 }, w_n);
+            out.tau_s += da + dr.tau_a;
+            out.tau_p += dr.tau_b - db;
+            out.tau_c += db - da - dr.tau_b;
+            out.loss += tr.loss + dr.loss;
+            out.friction = tr.friction;
+        }
+        if meshes[ir].has_losses() {
+            let m = &meshes[ir];
+            let tr = transmit(m, true, &modes[ir], kins.1, f.1, rbp, -w_n, rbr, w_c);
+            let (da, db) = (tr.tau_a + rbp * f.1, tr.tau_b - rbr * f.1);
+            let dr = m.drag(w_n, 0.0);
+            out.tau_p += dr.tau_a - da;
+            out.tau_c += da + db - dr.tau_a;
+            out.loss += tr.loss + dr.loss;
+        }
+        out
+    }
+
+    /// Whether any of the stage's meshes has losses.
+    pub fn has_losses(&self, meshes: &[MeshCoupling]) -> bool {
+        self.sun
+            .iter()
+            .chain(&self.ring)
+            .any(|&i| meshes[i].has_losses())
+    }
+
+    /// Speed of planet `n` relative to the carrier \[rad/s\], `q_n' = (delta_sn' - rb_s
+    /// q_s')/rb_p`, from its state and the sun's speed relative to the carrier `q_s'`.
+    #[inline]
+    pub fn planet_speed<const S: usize>(&self, y: &SVector<f64, S>, n: usize, qs_dot: f64) -> f64 {
+        let [rbs, rbp, _, _] = self.rb;
+        (y[self.state0 + 2 * n + 1] - rbs * qs_dot) / rbp
+    }
+
     /// `(rb_a, rb_b)` of the chain coordinate `q = rb_a phi_in - rb_b phi_out`.
     pub fn chain_radii(&self) -> (f64, f64) {
         let (s, r) = (self.rb[0], self.rb[3]);
@@ -219,11 +300,8 @@ pub(super) fn from_params(
             ))
         }
     };
-    // Without group E: no losses on a planetary stage yet (refused in `train_from_params`).
-    let sun = VrMap {
-        e: None,
-        ..mesh_map(i)
-    };
+    // The sun meshes read the stage's group E, the ring meshes their block's.
+    let sun = mesh_map(i);
     let z_s = integer(values, sun.vr(mv::Z_A), 1.0, crate::models::mesh::MAX_TEETH)?;
     let z_p = integer(values, sun.vr(mv::Z_B), 1.0, crate::models::mesh::MAX_TEETH)?;
     let z_r = integer(values, pb + 3, 1.0, crate::models::mesh::MAX_TEETH)?;
@@ -276,7 +354,21 @@ pub(super) fn from_params(
                 table: &TABLE,
                 map,
             })?;
+            if law.palmgren {
+                // The chain's planetary statics take the linear spring law.
+                return Err(ModelError::var(
+                    TABLE[map.vr(mv::STIFFNESS_MODEL) as usize].name,
+                    "the load-dependent Hertzian contact (model 7) is not available on a planetary stage (stage[i].type = 2): use 1 to 6",
+                ));
+            }
             law.theta_shift = *shift;
+            // The sliding friction's arms: sun-planet, planet-ring (the ring internal).
+            let (rb_a, rb_b) = if k == 0 {
+                (g.rb[0], g.rb[1])
+            } else {
+                (g.rb[1], g.rb[3])
+            };
+            law.bind_radii(rb_a, rb_b);
             laws.push(law);
         }
         local[seed] = values[seed];

@@ -79,9 +79,10 @@ pub(super) struct Eval {
     pub(super) force: [f64; MAX_STAGES],
     /// Every mesh's force.
     pub(super) mforce: [f64; MAX_MESHES],
-    /// Each spur stage's loss power (mesh friction and drag) \[W\] and mesh friction force
-    /// \[N\] ([`MeshCoupling::transmit`], [`MeshCoupling::drag`]; 0 without losses), and the
-    /// sum of the loss powers.
+    /// Each stage's loss power (mesh friction and drag) \[W\] and mesh friction force \[N\]
+    /// ([`MeshCoupling::transmit`], [`MeshCoupling::drag`]; a planetary stage's: all its
+    /// meshes' loss and its sun meshes' friction, [`PlanetStage::losses`]; 0 without losses),
+    /// and the sum of the loss powers.
     pub(super) loss: [f64; MAX_STAGES],
     pub(super) friction: [f64; MAX_STAGES],
     pub(super) p_loss: f64,
@@ -98,14 +99,16 @@ impl Train {
         self.conns.len() + 1
     }
 
-    /// Whether some (spur) stage has mesh friction or gear losses: the system then integrates
-    /// `loss.energy` too ([`NL`]).
+    /// Whether some stage has mesh friction or gear losses: the system then integrates
+    /// `loss.energy` too ([`Train::loss_state`]).
     pub(super) fn has_losses(&self) -> bool {
         self.meshes.iter().any(|m| m.has_losses())
     }
 
     /// Where `loss.energy` goes ([`Train::loss_state`]): after the relative coordinates of
-    /// the chain's connections, or in the motor's flux states without the built-in motor.
+    /// the chain's connections, or in the motor's flux states without the built-in motor;
+    /// with planetary stages after the planets' states (`NW`, none left with 8 planets:
+    /// `NW` itself, which [`super::build`] refuses), else in the `NL`-state system.
     pub(super) fn choose_loss_state(&self) -> usize {
         if !self.has_losses() {
             NO_LOSS_STATE
@@ -113,6 +116,8 @@ impl Train {
             2 * self.n_dof()
         } else if self.motor.is_none() {
             PSI
+        } else if !self.planetary.is_empty() {
+            PL_STATE + 2 * self.planetary.iter().map(|p| p.n).sum::<usize>()
         } else {
             LOSS_STATE
         }
@@ -226,6 +231,9 @@ impl Train {
                     let exc = ps.excitations((phi[ks], w[ks]), (phi[kc], w[kc]));
                     let sig = (ps.sigma(q), ps.sigma(qd));
                     let mut f = [(0.0, 0.0); MAX_PLANETS];
+                    let mut lost = [PlanetLosses::default(); MAX_PLANETS];
+                    let lossy = ps.has_losses(&self.meshes);
+                    let (w_s, w_c) = (w[ks], w[kc]);
                     for (n, fn_) in f.iter_mut().enumerate().take(ps.n) {
                         let (kns, knr) = ps.kins(&self.meshes, t, &exc, sig, y, n);
                         let (is, ir) = (ps.sun[n], ps.ring[n]);
@@ -237,8 +245,32 @@ impl Train {
                         (mforce[is], mforce[ir]) = (fs, fr);
                         force[stage] += fs;
                         *fn_ = (fs, fr);
+                        if lossy {
+                            let w_n = ps.planet_speed(y, n, w_s - w_c);
+                            let l = ps.losses(
+                                &self.meshes,
+                                &mode.mesh,
+                                (&kns, &knr),
+                                (fs, fr),
+                                n,
+                                w_s,
+                                w_c,
+                                w_n,
+                            );
+                            loss[stage] += l.loss;
+                            friction[stage] += l.friction;
+                            p_loss += l.loss;
+                            lost[n] = l;
+                        }
                     }
-                    let tq = ps.torques(&f[..ps.n]);
+                    let mut tq = ps.torques(&f[..ps.n]);
+                    if lossy {
+                        for (n, l) in lost.iter().enumerate().take(ps.n) {
+                            tq.tau_s += l.tau_s;
+                            tq.tau_c += l.tau_c;
+                            tq.tau_p[n] += l.tau_p;
+                        }
+                    }
                     tau_p[ps.planet0..ps.planet0 + ps.n].copy_from_slice(&tq.tau_p[..ps.n]);
                     if ps.sun_input {
                         (tq.tau_s, tq.tau_c)

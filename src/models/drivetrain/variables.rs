@@ -69,14 +69,20 @@ pub mod vr {
     /// `ringMesh.force[1..8]`, `loadSharing[1..8]`.
     pub const PL_OUT: u32 = PLANETARY + PLANETARY_ROWS * MAX_STAGES as u32;
     /// Mesh group E of stage `i` at `MESH_E + E_LEN (i-1)` (appended): mesh friction and gear
-    /// losses ([`crate::models::mesh::mv`] `E_START..E_END`; spur stages only).
+    /// losses ([`crate::models::mesh::mv`] `E_START..E_END`) of a spur stage's mesh, or of a
+    /// planetary stage's sun meshes.
     pub const MESH_E: u32 = PL_OUT + PL_OUTS * MAX_STAGES as u32;
     /// The loss outputs (appended): `loss.power`, `loss.energy`, then `stage[i].loss.power`
     /// and `stage[i].mesh.friction` at `STAGE_LOSS + 2 (i-1)`.
     pub const LOSS_POWER: u32 = MESH_E + mv::E_LEN * MAX_STAGES as u32;
     pub const LOSS_ENERGY: u32 = LOSS_POWER + 1;
     pub const STAGE_LOSS: u32 = LOSS_POWER + 2;
-    pub const COUNT: u32 = STAGE_LOSS + STAGE_LOSS_OUTS * MAX_STAGES as u32;
+    /// One past the loss outputs.
+    pub const LOSS_END: u32 = STAGE_LOSS + STAGE_LOSS_OUTS * MAX_STAGES as u32;
+    /// Group E of stage `i`'s ring meshes (planetary stages) at `RING_E + E_LEN (i-1)`
+    /// (appended).
+    pub const RING_E: u32 = LOSS_END;
+    pub const COUNT: u32 = RING_E + mv::E_LEN * MAX_STAGES as u32;
 }
 
 /// Loss output rows per stage: `stage[i].loss.power`, `stage[i].mesh.friction`.
@@ -129,7 +135,14 @@ static RING_SHARED: [[(u32, u32); 6]; MAX_STAGES] = [
 
 /// Ring mesh rows of stage `i` (1-based).
 pub(super) fn ring_map(i: usize) -> VrMap {
-    crate::models::planetary::block_map(planetary_base(i) + PL_PARAMS, true, &RING_SHARED[i - 1])
+    crate::models::planetary::with_losses(
+        crate::models::planetary::block_map(
+            planetary_base(i) + PL_PARAMS,
+            true,
+            &RING_SHARED[i - 1],
+        ),
+        vr::RING_E + mv::E_LEN * (i as u32 - 1),
+    )
 }
 
 pub(super) const STAGE_TYPES: &[(i32, &str)] = &[
@@ -200,8 +213,8 @@ pub(super) const fn mesh_map(i: usize) -> VrMap {
         b: b + mv::A_LEN,
         c: b + mv::AB_LEN,
         d: Some(b + mv::D_START),
-        // Group E is its own appended block; a planetary stage's meshes read none of it
-        // ([`super::planetary::from_params`]: `frictionModel != 0` is refused there).
+        // Group E is its own appended block (a planetary stage's sun meshes read it, its ring
+        // meshes their own, [`ring_map`]).
         e: Some(vr::MESH_E + mv::E_LEN * (i as u32 - 1)),
         shared: &[],
     }
@@ -298,14 +311,14 @@ macro_rules! stage_loss_outputs {
                 concat!($p, "loss.power"),
                 Real,
                 "W",
-                "power the stage loses to mesh friction (or the efficiency loss) and to the drag of pinion and wheel (0 with mesh.frictionModel = 0)",
+                "power the stage loses to mesh friction (or the efficiency loss) and to the drag of pinion and wheel (0 with mesh.frictionModel = 0); a planetary stage: of all its sun and ring meshes and their members' drag",
                 &[],
             ),
             output(
                 concat!($p, "mesh.friction"),
                 Real,
                 "N",
-                "friction force of the mesh: sum of xi*mu*|F_j| over the pairs (sliding friction), or the force the driven member misses (efficiency model); 0 otherwise",
+                "friction force of the mesh: sum of xi*mu*|F_j| over the pairs (sliding friction), or the force the driven member misses (efficiency model); 0 otherwise; a planetary stage: the sum over its sun meshes",
                 &[],
             ),
         ]
@@ -544,8 +557,8 @@ pub(super) static TABLE: [Variable; vr::COUNT as usize] = {
         &planetary_outputs!("stage[6]."),
         &planetary_outputs!("stage[7]."),
         &planetary_outputs!("stage[8]."),
-        // Appended: mesh friction and gear losses of the spur stages (group E), and their
-        // outputs.
+        // Appended: mesh friction and gear losses of the stages (group E; a planetary stage's
+        // sun meshes), and their outputs.
         &crate::mesh_rows_e!("stage[1]."),
         &crate::mesh_rows_e!("stage[2]."),
         &crate::mesh_rows_e!("stage[3]."),
@@ -566,6 +579,15 @@ pub(super) static TABLE: [Variable; vr::COUNT as usize] = {
         &stage_loss_outputs!("stage[6]."),
         &stage_loss_outputs!("stage[7]."),
         &stage_loss_outputs!("stage[8]."),
+        // Appended: the losses of the planetary stages' ring meshes.
+        &crate::mesh_rows_e!("stage[1].ringMesh."),
+        &crate::mesh_rows_e!("stage[2].ringMesh."),
+        &crate::mesh_rows_e!("stage[3].ringMesh."),
+        &crate::mesh_rows_e!("stage[4].ringMesh."),
+        &crate::mesh_rows_e!("stage[5].ringMesh."),
+        &crate::mesh_rows_e!("stage[6].ringMesh."),
+        &crate::mesh_rows_e!("stage[7].ringMesh."),
+        &crate::mesh_rows_e!("stage[8].ringMesh."),
     ]);
     t = set_choices(t, vr::LOAD, LOAD_LAWS);
     let mut j = 1;

@@ -688,6 +688,12 @@ impl MeshCoupling {
     /// Most indicators one mesh pushes.
     pub const MAX_INDICATORS: usize = 8;
 
+    /// Most indicators this mesh pushes: [`MeshCoupling::MAX_INDICATORS`], 2 fewer without
+    /// sliding friction (its segment events).
+    pub fn indicator_count(&self) -> usize {
+        Self::MAX_INDICATORS - if self.sliding().is_some() { 0 } else { 2 }
+    }
+
     /// In the gap the solver takes long steps (free flight is smooth), so the contact
     /// indicators are also checked at 3 interior points of each step: a graze of a flank
     /// inside one step is found unless it lasts less than a quarter step. The same holds in

@@ -224,11 +224,10 @@ fn mesh_laws(
         }
         local[seed] = values[seed];
     }
-    // Each mesh pushes at most MeshCoupling::MAX_INDICATORS - 2 indicators, 2 more with
-    // sliding friction (its segment events): the set's must fit the solver's.
+    // The set's indicators must fit the solver's.
     let mut budget = 0;
     for s in (0..3 * MAX_PLANETS).filter(|s| s / MAX_PLANETS < kinds && s % MAX_PLANETS < set.n) {
-        budget += MeshCoupling::MAX_INDICATORS - if out[s].sliding().is_some() { 0 } else { 2 };
+        budget += out[s].indicator_count();
         if budget > crate::integrator::MAX_INDICATORS {
             let map = mesh_map(s / MAX_PLANETS, set.double);
             return Err(ModelError::var(
