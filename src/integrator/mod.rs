@@ -99,6 +99,15 @@ pub trait System<const N: usize> {
     /// Called when the integrator moves its current point back to `t`: history recorded
     /// after `t` is void. Default: nothing.
     fn rolled_back(&self, _t: f64) {}
+    /// Whether the step redone to an event point must pass the error test too (else the
+    /// step is retried shorter). A step that crosses an event runs past it on the old mode's
+    /// law, and its error estimate speaks for the whole step; the redone step to the event is
+    /// shorter, so its error is smaller where the law is smooth up to the event, which it
+    /// need not be: a force `~ g^(10/9)` (Palmgren's contact) has an infinite curvature at
+    /// `g = 0`, where a contact ends. Default: false (the redone step is taken as it is).
+    fn checks_event_steps(&self, _mode: &Self::Mode) -> bool {
+        false
+    }
 }
 
 /// The last accepted step, for output between steps and for rollback.
@@ -528,6 +537,16 @@ impl<const N: usize, M: Copy + PartialEq> Integrator<N, M> {
                         (y_new, dense)
                     } else {
                         let redo = self.step(sys, t, &y, &f1, hi - t, hi);
+                        if redo.err > 1.0 && sys.checks_event_steps(&mode) {
+                            // Retried shorter: the next steps close in on the event.
+                            self.stats.rejected += 1;
+                            let fac = (0.9 * redo.err.powf(self.method.exponent())).max(0.2);
+                            self.h = (hi - t) * fac;
+                            if self.h < 1e-14 * t.abs().max(1e-3) {
+                                return Err(IntegrationError::StepSizeTooSmall { t, h: self.h });
+                            }
+                            continue;
+                        }
                         (redo.y_new, redo.dense)
                     };
                     sys.accepted(&mode, t, hi, &|s| dense.eval(s));

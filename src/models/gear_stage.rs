@@ -106,6 +106,9 @@ impl Model for GearStage {
             k_ref,
             w_n,
         } = scales;
+        if sys.mesh.palmgren {
+            sys.g_sep = l * rtol.sqrt();
+        }
         let m = param(values, vr::SOLVER_METHOD);
         let method = if m == 1.0 {
             Method::Dopri5

@@ -587,6 +587,11 @@ impl<const S: usize> System<S> for Train {
             .unwrap_or(0)
     }
 
+    /// Palmgren's contact on some stage ([`crate::integrator::System::checks_event_steps`]).
+    fn checks_event_steps(&self, _mode: &TrainMode) -> bool {
+        self.meshes.iter().any(|m| m.palmgren)
+    }
+
     /// The meshes' bounds at their pinion speeds (and random-backlash grids) and the wave
     /// shafts' `T_d - 4 dt`.
     fn step_bound(&self, mode: &TrainMode, t: f64, y: &SVector<f64, S>) -> f64 {

@@ -73,6 +73,7 @@ pub(super) fn mesh_system(
         bearings,
         ports,
         inputs: held,
+        g_sep: 0.0,
     };
     let start = Start {
         phi0,

@@ -175,13 +175,21 @@ fn energy_audit_closes_with_every_friction_model_and_damping_law() {
             assert!(rel < 1e-8, "{mname}/{lname}: audit residual {rel:e}");
         }
     }
-    // With Palmgren's contact (stiffness model 7) too.
-    // Palmgren's force has an infinite curvature at zero load: where noPulling's limited
-    // branch makes it the whole contact force at every onset (`F = 2 k g`), the solver's
-    // error there leaves 6e-8 of the turnover at rtol 1e-12 in this rattle. The contact
-    // onsets are checked with the Kelvin-Voigt contact (`F = k g + d x'`), with DOP853 at
-    // rtol 1e-12 (1.2e-7 with DOPRI5 at 1e-10: the onset's error converges slowly).
+    // With Palmgren's contact (stiffness model 7) too, with DOP853 at rtol 1e-12: its force
+    // has an infinite curvature at zero load, so the onsets and separations converge slowly
+    // (1.2e-7 with DOPRI5 at 1e-10). Kelvin-Voigt contact (`noPulling` off) and the default
+    // `noPulling`, whose clamped regime releases the spring energy into `energy.dissipated`
+    // up to the separation (the step bound of `MeshCoupling::separation_bound`; without it
+    // 1.1e-7 of the turnover).
     for (name, c) in [
+        (
+            "Palmgren, noPulling",
+            vec![
+                (vr::STIFFNESS_MODEL, 7.0),
+                (vr::RTOL, 1e-12),
+                (vr::SOLVER_METHOD, 2.0),
+            ],
+        ),
         (
             "Palmgren",
             vec![

@@ -51,6 +51,9 @@ pub struct Mesh {
     /// The couplings of `flange_a` and `flange_b` (torque or TLM).
     pub(super) ports: [Port; 2],
     pub(super) inputs: [InputSignal; N_INPUTS],
+    /// Overlap \[m\] below which a Palmgren contact's clamped step may reach the separation
+    /// ([`MeshCoupling::separation_bound`]): `sqrt(rtol)` of the length scale (0: no bound).
+    pub(super) g_sep: f64,
 }
 
 /// Everything derived from `(mode, t, y)`.
@@ -307,10 +310,24 @@ impl<const K: usize> System<K> for Mesh {
         self.mesh.interior_samples(mode)
     }
 
+    /// Palmgren's contact ([`crate::integrator::System::checks_event_steps`]).
+    fn checks_event_steps(&self, _mode: &Mode) -> bool {
+        self.mesh.palmgren
+    }
+
     fn step_bound(&self, mode: &Mode, t: f64, y: &St<K>) -> f64 {
-        self.mesh
+        let b = self
+            .mesh
             .step_bound(mode, self.theta(t, y).1)
-            .min(self.mesh.noise_step_bound(t))
+            .min(self.mesh.noise_step_bound(t));
+        if self.mesh.palmgren {
+            b.min(
+                self.mesh
+                    .separation_bound(mode, &self.kin(t, y), self.g_sep),
+            )
+        } else {
+            b
+        }
     }
 
     fn on_event(&self, mode: &Mode, _fired: usize, t: f64, y: &mut St<K>) -> Mode {

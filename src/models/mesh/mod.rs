@@ -688,6 +688,29 @@ impl MeshCoupling {
     /// Most indicators one mesh pushes.
     pub const MAX_INDICATORS: usize = 8;
 
+    /// Step bound \[s\] of Palmgren's contact (stiffness model 7) in the `noPulling` clamped
+    /// regime, where the force is 0 and the overlap `|g|` still closes: half the time to the
+    /// separation `|g|/|g'|` while `|g|` exceeds `g_tol` \[m\], so that the step that ends at
+    /// the separation event starts from an overlap below `g_tol` (else unbounded). There the
+    /// spring energy `9/19 F g` goes to `energy.dissipated` at the rate `F_spring |g'|`, whose
+    /// infinite curvature at `g = 0` no step's error estimate sees: the error of the last step
+    /// is a fixed fraction of the energy left, `~ |g|^(19/9)` at its start.
+    pub fn separation_bound(&self, mode: &Mode, kin: &Kin, g_tol: f64) -> f64 {
+        if !self.palmgren
+            || mode.regime != Regime::Clamped
+            || !matches!(mode.contact, Contact::Drive | Contact::Back)
+        {
+            return f64::INFINITY;
+        }
+        let g = dead_zone(mode.contact, kin.x, kin.b);
+        let closing = -g.signum() * (kin.x_dot - g.signum() * kin.b_dot);
+        if g.abs() <= g_tol || closing <= 0.0 {
+            f64::INFINITY
+        } else {
+            0.5 * g.abs() / closing
+        }
+    }
+
     /// Most indicators this mesh pushes: [`MeshCoupling::MAX_INDICATORS`], 2 fewer without
     /// sliding friction (its segment events).
     pub fn indicator_count(&self) -> usize {
