@@ -342,7 +342,7 @@ pub fn run_on(data: &[u8], only: Option<usize>) {
                 // One variable set through the setter of its kind, to a value drawn from its
                 // table row (the modelDescription's start, min, max).
                 let vars = (MODELS[s.model].variables)();
-                let v = &vars[b.u8() as usize % vars.len()];
+                let v = &vars[b.row(vars.len())];
                 let x = b.value_for(v);
                 let r = [v.vr];
                 use gearfmu::models::Kind;

@@ -71,6 +71,18 @@ impl Bytes<'_> {
             _ => self.f64(),
         }
     }
+    /// A row of a table of `n` rows: one byte, and for a table longer than 255 rows the byte
+    /// 255 followed by two more picking a row from 255 on (so the rows beyond the first 255
+    /// of PlanetaryStage and Drivetrain, their mesh losses among them, are reached; a table
+    /// of at most 255 rows reads one byte as before).
+    pub fn row(&mut self, n: usize) -> usize {
+        let r = self.u8() as usize;
+        if r == 255 && n > 255 {
+            255 + (self.u8() as usize | (self.u8() as usize) << 8) % (n - 255)
+        } else {
+            r % n
+        }
+    }
     /// A step size: mostly short, sometimes anything.
     pub fn step(&mut self) -> f64 {
         match self.u8() % 8 {

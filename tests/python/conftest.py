@@ -14,6 +14,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import shutil
 import tempfile
 import time
@@ -153,10 +154,13 @@ def read_scenario(name):
     ints = {"excitation", "mesh.stiffnessModel", "mesh.dampingModel", "backlash.seed", "z_a", "z_b", "shaftModel",
             "waveCells", "law", "polePairs", "coupling", "N", "planetType", "w_startMember", "z_s", "z_p", "z_p2", "z_r",
             "mesh.frictionModel", "friction.muModel"}
-    # PlanetaryStage's mesh blocks: GearStage's mesh rows behind a prefix (sunMesh.mesh.stiffnessModel).
+    ints |= {"type", "input"}
+    # PlanetaryStage's mesh blocks: GearStage's mesh rows behind a prefix (sunMesh.mesh.stiffnessModel);
+    # the Drivetrain's stage rows behind stage[i]. (its ring mesh blocks behind stage[i].ringMesh.).
     blocks = ("sunMesh.", "ringMesh.", "planetMesh.")
 
     def row(k):
+        k = re.sub(r"^stage\[\d+\]\.", "", k)
         return next((k[len(b):] for b in blocks if k.startswith(b)), k)
 
     def is_int(k):

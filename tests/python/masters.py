@@ -26,7 +26,7 @@ SCENARIOS = {
     "Shaft": ["shaft_wave", "shaft_massless", "shaft_tlm_wave", "shaft_tlm_massless"],
     "InductionMotor": ["motor_start", "motor_tlm"],
     "Load": ["load_ramp", "load_fan", "load_tlm"],
-    "Drivetrain": ["drivetrain_startup", "drivetrain_tlm"],
+    "Drivetrain": ["drivetrain_startup", "drivetrain_tlm", "drivetrain_planetary_losses"],
     "PlanetaryStage": ["planetary_rattle", "planetary_tlm", "planetary_loaded"],
 }
 # Outputs compared across masters, per FMU.
@@ -58,6 +58,8 @@ INPUT_SUFFIX = ".tau"
 
 # The mesh-loss scenarios compare the loss outputs too.
 LOSS_OUTPUTS = {s: ["loss.power", "loss.energy", "mesh.friction"] for s in ["friction_sliding", "friction_rattle"]}
+LOSS_OUTPUTS["drivetrain_planetary_losses"] = ["loss.power", "loss.energy", "stage[1].loss.power",
+                                               "stage[1].mesh.friction", "stage[2].loss.power"]
 
 
 def outputs_for(fmu_stem, scenario):

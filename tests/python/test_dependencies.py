@@ -250,6 +250,17 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                   **{f"stage[{i}].J_c": j for i, j in zip(range(1, 5), (1.876108424534512, 20.97345141161364, 183.1055640455569, 1592.3952154044389))},
                                   **{f"stage[{i}].J_p": j / 10 for i, j in zip(range(1, 5), (1.876108424534512, 20.97345141161364, 183.1055640455569, 1592.3952154044389))},
                                   **{f"stage[{i}].m_p": m for i, m in zip(range(1, 5), (11.0, 43.0, 152.0, 550.0))},
+                                  "w_start": 150.0}),
+                                # Stage 1 planetary with losses on its sun and ring meshes, from
+                                # the static start under the flange torques: its loss power and
+                                # friction force read them.
+                                ("planetary losses, equilibrium", 0.01, 1e-4,
+                                 {"stage[1].type": 2, "stage[1].N": 2, "stage[1].z_r": 179,
+                                  "stage[1].J_s": 0.009367565692915924, "stage[1].J_c": 1.876108424534512,
+                                  "stage[1].J_p": 0.1876108424534512, "stage[1].m_p": 11.0,
+                                  "stage[1].mesh.frictionModel": 1, "stage[1].drag.c_a": 0.01,
+                                  "stage[1].ringMesh.mesh.frictionModel": 2,
+                                  "startInEquilibrium": True, "motor.tau": 500.0, "load.tau": -2e4,
                                   "w_start": 150.0})]}
 
 

@@ -346,3 +346,35 @@ fn planetary_loss_refusals_name_the_variable() {
     assert!(matches!(d.integ, Integ::Wide(_)));
     assert_eq!(d.sys.loss_state, 2 * d.sys.n_dof());
 }
+
+/// The seed 000 start-up from rest with stage 1 planetary and sliding friction on its ring
+/// meshes and on the spur stage 2: every mesh phase starts at 0, on a friction segment
+/// boundary, and rounding moves it back and forth there; the segments' hysteresis
+/// (`FRICTION_SEGMENT_BAND`) keeps that from chattering (it stopped the first step with
+/// "more than 1000 events at one instant" before).
+#[test]
+fn start_from_rest_on_a_friction_segment_boundary_does_not_chatter() {
+    let mut v = super::tests::defaults();
+    for (n, x) in [
+        ("stage[1].type", 2.0),
+        ("stage[1].N", 2.0),
+        ("stage[1].z_r", 179.0),
+        ("stage[1].J_s", 0.009367565692915924),
+        ("stage[1].J_c", 1.876108424534512),
+        ("stage[1].J_p", 0.1876108424534512),
+        ("stage[1].m_p", 11.0),
+        ("stage[1].ringMesh.mesh.frictionModel", 2.0),
+        ("stage[2].mesh.frictionModel", 2.0),
+    ] {
+        set(&mut v, n, x);
+    }
+    let u = super::tests::inputs();
+    let mut d = Drivetrain::initialize(&v, &u, 0.0, None).unwrap();
+    for k in 0..20 {
+        assert_eq!(
+            d.do_step(&u, k as f64 * 1e-3, 1e-3).unwrap(),
+            StepEnd::Complete
+        );
+    }
+    assert!(out(&d, "loss.energy", &u) > 0.0);
+}

@@ -54,6 +54,13 @@ pub struct DragTorques {
     pub loss: f64,
 }
 
+/// Hysteresis \[rad of mesh phase\] of the friction segments: a segment holds until the
+/// phase is this far beyond its bounds, so that a mesh at rest on a boundary (a drive started
+/// from rest, the phases all 0) does not switch segments at every rounding of its phase
+/// (chattering). Well above the rounding of a phase of 1e5 rad (1.5e-11), and a shift of the
+/// segment ends by 1.6e-11 of a mesh cycle.
+pub const FRICTION_SEGMENT_BAND: f64 = 1e-10;
+
 /// Palmgren load per pair at which the reference stiffness of stiffness model 7 is taken
 /// \[N\] (its tangent stiffness sizes the solver's step budget and tolerances).
 pub const PALMGREN_REF_LOAD: f64 = 1e5;
@@ -150,11 +157,21 @@ impl MeshCoupling {
     }
 
     /// The friction segment valid at `phase` starting from `prev`'s (0 without sliding
-    /// friction).
+    /// friction): `prev`'s while `phase` is within [`FRICTION_SEGMENT_BAND`] of it (the
+    /// indicators' band, [`MeshCoupling::indicators`]), else the one holding `phase`.
     pub(super) fn friction_segment(&self, prev: Option<i64>, phase: f64) -> i64 {
         let Some(s) = self.sliding() else {
             return 0;
         };
+        if let Some(p) = prev {
+            let (lo, hi) = s.segment_bounds(p);
+            // The indicators' expressions: an event located where one is negative moves on.
+            if phase - lo + FRICTION_SEGMENT_BAND >= 0.0
+                && hi - phase + FRICTION_SEGMENT_BAND >= 0.0
+            {
+                return p;
+            }
+        }
         let seg = prev.unwrap_or_else(|| s.segment_of(phase));
         super::segment_containing(seg, phase, |k| s.segment_bounds(k))
     }

@@ -667,9 +667,10 @@ impl MeshCoupling {
             push(hi - kin.phase);
         }
         if let Some(s) = self.sliding() {
+            // With the segments' hysteresis (MeshCoupling::friction_segment).
             let (lo, hi) = s.segment_bounds(mode.fseg);
-            push(kin.phase - lo);
-            push(hi - kin.phase);
+            push(kin.phase - lo + losses::FRICTION_SEGMENT_BAND);
+            push(hi - kin.phase + losses::FRICTION_SEGMENT_BAND);
         }
     }
 
