@@ -6,14 +6,14 @@ use super::tests::{bare_drive, defaults, inputs, set};
 use super::*;
 
 /// Inputs with the torques `motor.tau`, `load.tau`.
-fn torques(motor_tau: f64, load_tau: f64) -> Vec<InputSignal> {
+pub(super) fn torques(motor_tau: f64, load_tau: f64) -> Vec<InputSignal> {
     let mut u = inputs();
     u[0].value = motor_tau;
     u[1].value = load_tau;
     u
 }
 
-fn out(d: &Drivetrain, name: &str, u: &[InputSignal]) -> f64 {
+pub(super) fn out(d: &Drivetrain, name: &str, u: &[InputSignal]) -> f64 {
     let v = TABLE
         .iter()
         .position(|r| r.name == name)
@@ -37,6 +37,19 @@ fn steady_drive() -> Vec<f64> {
     set(&mut v, "rtol", 1e-10);
     set(&mut v, "startInEquilibrium", 1.0);
     v
+}
+
+/// Runs the drive `steps` steps of 1 ms under the torques `u` (`motor.tau`, `load.tau`)
+/// and returns the power the motor flange puts in and the load flange takes out \[W\].
+pub(super) fn steady_powers(d: &mut Drivetrain, u: &[InputSignal], steps: usize) -> (f64, f64) {
+    let h = 1e-3;
+    for k in 0..steps {
+        d.do_step(u, k as f64 * h, h).unwrap();
+    }
+    (
+        u[0].value * out(d, "motor.w", u),
+        -u[1].value * out(d, "load.w", u),
+    )
 }
 
 /// Speed ratio `w_in/w_out` of stage `i` (`rb_b/rb_a`).
@@ -64,12 +77,7 @@ fn steady_efficiency_is_the_product_of_the_stage_efficiencies() {
     // 2 stages on rigid shafts: 3 DOFs, loss.energy in the first unused chain state.
     assert!(matches!(d.integ, Integ::Chain(_)));
     assert_eq!(d.sys.loss_state, 6);
-    let h = 1e-3;
-    for k in 0..2000 {
-        d.do_step(&u, k as f64 * h, h).unwrap();
-    }
-    let p_in = tau_in * out(&d, "motor.w", &u);
-    let p_out = -tau_load * out(&d, "load.w", &u);
+    let (p_in, p_out) = steady_powers(&mut d, &u, 2000);
     let eff = p_out / p_in;
     eprintln!(
         "P_in = {p_in} W, P_out/P_in = {eff}, eta1 eta2 = {}",

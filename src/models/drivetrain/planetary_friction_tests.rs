@@ -2,24 +2,10 @@
 //! stage at steady load against Willis' closed form (sun in and carrier in), the losses of a
 //! rattling stage against PlanetaryStage's (an independent model of the same set, whose
 //! energy account closes with every friction model), and the refusals.
+use super::friction_tests::{out, steady_powers, torques};
 use super::tests::{bare_drive, set};
 use super::*;
 use crate::models::planetary_stage::PlanetaryStage;
-
-fn out(d: &Drivetrain, name: &str, u: &[InputSignal]) -> f64 {
-    let v = TABLE
-        .iter()
-        .position(|r| r.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"));
-    d.output(v as u32, u)
-}
-
-fn torques(motor_tau: f64, load_tau: f64) -> Vec<InputSignal> {
-    let mut u = super::tests::inputs();
-    u[0].value = motor_tau;
-    u[1].value = load_tau;
-    u
-}
 
 /// PlanetaryStage's start values, and its rows by name.
 fn ps_defaults() -> Vec<f64> {
@@ -169,12 +155,7 @@ fn planetary_efficiency_follows_willis_at_steady_load() {
         assert!(matches!(d.integ, Integ::Wide(_)));
         // 2 DOFs on rigid shafts: loss.energy in the first unused chain state.
         assert_eq!(d.sys.loss_state, 4);
-        let h = 1e-3;
-        for k in 0..1000 {
-            d.do_step(&u, k as f64 * h, h).unwrap();
-        }
-        let p_in = tau_in * out(&d, "motor.w", &u);
-        let p_out = -tau_load * out(&d, "load.w", &u);
+        let (p_in, p_out) = steady_powers(&mut d, &u, 1000);
         let loss = out(&d, "stage[1].loss.power", &u);
         eprintln!(
             "input {input}: P_in {p_in:.6} W, P_out/P_in {:.9} (Willis {eff:.9}), loss {loss:.6} W, (P_in - P_out)/loss - 1 = {:e}, loss/((1 - eff) P_in) - 1 = {:e}",
