@@ -174,15 +174,13 @@ pub(super) fn initial_dependencies(i: usize) -> Vec<u32> {
 /// what reads it (the load law, the load flange's `c - Zc w`): a mesh's start rate `delta' =
 /// e'(theta) theta'` follows the transmission error at its pinion's angle, which the twists
 /// and deflections to its left move. The motor's speed and angle are the start values. The
-/// loss powers and friction forces read the start mesh forces too (`loss.energy` starts at 0),
-/// and so do a planetary stage's planet forces and load sharing.
+/// loss powers and friction forces read the start mesh forces too (`loss.energy` starts at 0).
 pub(super) fn output_initial_dependencies(v: u32) -> Vec<u32> {
     use vr::*;
     let reads_static = matches!(
         v,
         MOTOR_A | LOAD_PHI | LOAD_W | LOAD_A | LOAD_TAU_LAW | LOAD_TAU_LINE
     ) || (STAGE_OUT..NAT_FREQ).contains(&v)
-        || (PL_OUT..MESH_E).contains(&v)
         || v == LOSS_POWER
         || (STAGE_LOSS..LOSS_END).contains(&v);
     let extra = if reads_static {
