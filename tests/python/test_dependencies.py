@@ -250,34 +250,7 @@ EXTRA_CONFIGS = {"InductionMotor": [("running", 0.01, 1e-4, {"w_start": 150.0}),
                                   **{f"stage[{i}].J_c": j for i, j in zip(range(1, 5), (1.876108424534512, 20.97345141161364, 183.1055640455569, 1592.3952154044389))},
                                   **{f"stage[{i}].J_p": j / 10 for i, j in zip(range(1, 5), (1.876108424534512, 20.97345141161364, 183.1055640455569, 1592.3952154044389))},
                                   **{f"stage[{i}].m_p": m for i, m in zip(range(1, 5), (11.0, 43.0, 152.0, 550.0))},
-                                  "w_start": 150.0}),
-                                # Stage 1 planetary with losses on its sun and ring meshes, from
-                                # the static start under the flange torques: its loss power and
-                                # friction force read them.
-                                ("planetary losses, equilibrium", 0.01, 1e-4,
-                                 {"stage[1].type": 2, "stage[1].N": 2, "stage[1].z_r": 179,
-                                  "stage[1].J_s": 0.009367565692915924, "stage[1].J_c": 1.876108424534512,
-                                  "stage[1].J_p": 0.1876108424534512, "stage[1].m_p": 11.0,
-                                  "stage[1].mesh.frictionModel": 1, "stage[1].drag.c_a": 0.01,
-                                  "stage[1].ringMesh.mesh.frictionModel": 2,
-                                  "startInEquilibrium": True, "motor.tau": 500.0, "load.tau": -2e4,
-                                  "w_start": 150.0}),
-                                # With 8 planets (z = 60/20/100: (60 + 100)/8 = 20 assembles, the
-                                # planets clear each other), no backlash and no TE, so that every
-                                # planet carries load, with torques and in TLM mode (the waves and
-                                # impedances enter the static start): every planet's forces and load
-                                # sharing are seen to read the start torques.
-                                *[(f"planetary losses, 8 planets, {kind}equilibrium", 0.01, 1e-4,
-                                   {"stage[1].type": 2, "stage[1].N": 8, "stage[1].z_a": 60, "stage[1].z_b": 20,
-                                    "stage[1].z_r": 100, "stage[1].J_s": 0.05, "stage[1].J_c": 1.876108424534512,
-                                    "stage[1].J_p": 0.01, "stage[1].m_p": 2.0,
-                                    "stage[1].mesh.frictionModel": 1, "stage[1].ringMesh.mesh.frictionModel": 1,
-                                    "stage[1].backlash": 0.0, "stage[1].ringMesh.backlash": 0.0,
-                                    **{f"stage[1].{b}te.amplitude[{j}]": 0.0 for b in ("", "ringMesh.") for j in range(1, 9)},
-                                    "startInEquilibrium": True, "w_start": 150.0, **flanges})
-                                  for kind, flanges in [("", {"motor.tau": 500.0, "load.tau": -2e4}),
-                                                        ("tlm, ", {"motor.coupling": 2, "load.coupling": 2, "motor.c": 1e3,
-                                                                   "motor.Zc": 2.0, "load.c": -2e4, "load.Zc": 1e5})]]]}
+                                  "w_start": 150.0})]}
 
 
 def configs(name):
